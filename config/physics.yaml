@@ -21,6 +21,7 @@ bounce_velocity_m_s: 0.1         # Smallest impact speed that bounces (m/s), >= 
 max_contacts_per_pair: 8         # Contact points per colliding geom pair, 1..32.
 flow_every_substep: false        # Sample the flow every sub-step instead of once per frame.
 ground_shield_gap_m: 0.05        # Gap (m) below which a face resting on the surface is shielded, > 0.
+pressure_gradient_force: true    # Froude-Krylov force rho V Du/Dt of the accelerating air on rigid bodies.
 rest_speed_m_s: 0.05             # Speed below which a body may be at rest (m/s), > 0.
 rest_angular_speed_rad_s: 0.1    # Angular speed below which a body may be at rest (rad/s), > 0.
 rest_time_s: 0.5                 # Time below both before at_rest is reported (s), >= 0.

@@ -103,6 +103,15 @@ struct Object {
   double volume = 0.0;               // Displaced air volume (m^3) of a rigid body; 0 for a cable.
   double link_length = 0.0;          // Cable link length (m).
   int point_offset = 0;              // First column in the point batch.
+  // Pressure-gradient force of the undisturbed flow (see
+  // WorldParams::pressure_gradient_force): 7 probes (centre, then +-h along
+  // site x, y, z) from column probe_offset of the batch; -1: none.
+  int probe_offset = -1;
+  double probe_h = 0.0;               // Probe offset h (m).
+  Vector3d probe_u{0, 0, 0};          // Air velocity at the centre at the last sample (m/s).
+  double probe_t = 0.0;               // Time of that sample (s).
+  bool probe_valid = false;           // probe_u / probe_t hold a sample.
+  Vector3d fluid_force{0, 0, 0};      // rho V Du/Dt (N, site frame), held between samples.
   double rest_timer = 0.0;
   bool at_rest = false;
   bool aero_ok = true;               // Air samples finite this frame.
@@ -206,7 +215,8 @@ class WorldImpl {
   void BuildCable(Object& o, const Vector3d& top);
   void Relayout();
   void SamplePoints();
-  void SampleFlow(core::FlowField& flow);
+  void SampleFlow(core::FlowField& flow, double t);
+  void UpdateFluidForce(Object& o, double t);
   void ApplyAero(Object& o);
   void ApplyBuoyancy(Object& o);
   double SurfaceHeightBelow(const Vector3d& p) const;
@@ -377,6 +387,7 @@ void WorldImpl::BuildRigid(Object& o) {
   o.bodies.push_back(b);
   o.geoms.push_back(g);
   o.volume = ShapeVolume(s);
+  o.probe_h = std::max(0.01, 0.5 * std::cbrt(o.volume));
 
   const double a_geom = GeometricReferenceArea(s);
   const double a_ref = s.aero.reference_area_m2 > 0.0 ? s.aero.reference_area_m2 : a_geom;
@@ -625,6 +636,12 @@ void WorldImpl::Relayout() {
     o.point_offset = n;
     n += static_cast<int>(o.elements.size());
   }
+  for (Object& o : objects_) {
+    o.probe_offset = -1;
+    if (!o.live || o.volume <= 0.0 || !params_.pressure_gradient_force) continue;
+    o.probe_offset = n;
+    n += 7;
+  }
   point_count_ = n;
   points_.resize(3, n);
   air_.resize(3, n);
@@ -653,20 +670,68 @@ void WorldImpl::SamplePoints() {
       dBodyGetRelPointPos(o.bodies[e.body], e.point.x(), e.point.y(), e.point.z(), p);
       points_.col(o.point_offset + static_cast<int>(k)) = ToVec(p);
     }
+    if (o.probe_offset >= 0) {
+      const Vector3d c = ToVec(dBodyGetPosition(o.bodies[0]));
+      points_.col(o.probe_offset) = c;
+      for (int a = 0; a < 3; ++a) {
+        points_.col(o.probe_offset + 1 + 2 * a) = c + o.probe_h * Vector3d::Unit(a);
+        points_.col(o.probe_offset + 2 + 2 * a) = c - o.probe_h * Vector3d::Unit(a);
+      }
+    }
   }
 }
 
-void WorldImpl::SampleFlow(core::FlowField& flow) {
+void WorldImpl::SampleFlow(core::FlowField& flow, double t) {
   if (point_count_ == 0) return;
   SamplePoints();
   flow.Velocity(points_, air_);
   for (Object& o : objects_) {
     if (!o.live) continue;
-    const bool ok =
-        air_.middleCols(o.point_offset, static_cast<int>(o.elements.size())).allFinite();
+    bool ok = air_.middleCols(o.point_offset, static_cast<int>(o.elements.size())).allFinite();
+    if (o.probe_offset >= 0) ok = ok && air_.middleCols(o.probe_offset, 7).allFinite();
     if (!ok && o.aero_ok) Event(o, "non-finite air velocity at its control points: no aerodynamic load this frame");
     o.aero_ok = ok;
+    UpdateFluidForce(o, t);
   }
+}
+
+void WorldImpl::UpdateFluidForce(Object& o, double t) {
+  // The undisturbed flow's pressure gradient, -grad p = rho (Du/Dt - g),
+  // integrates over a closed body to rho V (Du/Dt - g): its -g part is the
+  // buoyancy (ApplyBuoyancy), its Du/Dt part the Froude-Krylov force of
+  // an accelerating flow, which the panel loads (from the relative wind
+  // alone) leave out. Du/Dt = du/dt|_body + J (u - v): the change of the air
+  // velocity at the moving centre between samples plus the convective part
+  // with the relative wind, J = du/dx by central differences over +-h (the
+  // body-averaged gradient; one-sided upward where the lower probe would be
+  // under the landing surface). Added mass (C_a rho V (Du/Dt - dv/dt)) is
+  // not modelled. See WorldParams::pressure_gradient_force.
+  o.fluid_force.setZero();
+  if (o.probe_offset < 0) return;
+  if (!o.aero_ok) {
+    o.probe_valid = false;
+    return;
+  }
+  const int c = o.probe_offset;
+  const Vector3d u0 = air_.col(c);
+  const Vector3d x0 = points_.col(c);
+  Matrix3d jac;
+  for (int a = 0; a < 2; ++a) {
+    jac.col(a) = (air_.col(c + 1 + 2 * a) - air_.col(c + 2 + 2 * a)) / (2.0 * o.probe_h);
+  }
+  if (x0.z() - o.probe_h > SurfaceHeightBelow(x0)) {
+    jac.col(2) = (air_.col(c + 5) - air_.col(c + 6)) / (2.0 * o.probe_h);
+  } else {
+    jac.col(2) = (air_.col(c + 5) - u0) / o.probe_h;
+  }
+  const Vector3d v = ToVec(dBodyGetLinearVel(o.bodies[0]));
+  Vector3d accel = jac * (u0 - v);
+  const double dt = t - o.probe_t;
+  if (o.probe_valid && dt > 0.0) accel += (u0 - o.probe_u) / dt;
+  o.probe_u = u0;
+  o.probe_t = t;
+  o.probe_valid = true;
+  o.fluid_force = rho_ * o.volume * accel;
 }
 
 double WorldImpl::SurfaceHeightBelow(const Vector3d& p) const {
@@ -694,7 +759,8 @@ void WorldImpl::ApplyBuoyancy(Object& o) {
   // which is the centre of mass of these uniform bodies. Rigid bodies only:
   // a cable's displaced air is < 1e-3 of its mass (steel).
   if (o.volume <= 0.0) return;
-  dBodyAddForce(o.bodies[0], 0.0, 0.0, rho_ * params_.gravity_m_s2 * o.volume);
+  dBodyAddForce(o.bodies[0], o.fluid_force.x(), o.fluid_force.y(),
+                o.fluid_force.z() + rho_ * params_.gravity_m_s2 * o.volume);
 }
 
 void WorldImpl::ApplyAero(Object& o) {
@@ -805,6 +871,7 @@ void WorldImpl::Guard(Object& o) {
     }
     if (why.empty()) continue;
     RestoreGood(o);
+    o.probe_valid = false;  // The reset jumps the body: no path derivative across it.
     if (!o.reset_this_frame) {
       o.reset_this_frame = true;
       ++o.consecutive_resets;
@@ -870,9 +937,9 @@ void WorldImpl::Step(core::FlowField& flow, double dt) {
     o.reset_this_frame = false;
     SaveGood(o);
   }
-  SampleFlow(flow);
+  SampleFlow(flow, time_s_);
   for (int s = 0; s < n; ++s) {
-    if (s > 0 && params_.flow_every_substep) SampleFlow(flow);
+    if (s > 0 && params_.flow_every_substep) SampleFlow(flow, time_s_ + s * h);
     const double t_in = s * h;
     for (Object& o : objects_) {
       if (!o.live || o.remove_pending) continue;
@@ -976,7 +1043,9 @@ void WorldImpl::Save(WorldSnapshot* s) const {
       s->data.insert(s->data.end(), {p[0], p[1], p[2], v[0], v[1], v[2]});
     }
     s->data.insert(s->data.end(), {o.rest_timer, o.at_rest ? 1.0 : 0.0,
-                                   static_cast<double>(o.consecutive_resets)});
+                                   static_cast<double>(o.consecutive_resets),
+                                   o.probe_valid ? 1.0 : 0.0, o.probe_t, o.probe_u.x(),
+                                   o.probe_u.y(), o.probe_u.z()});
   }
 }
 
@@ -1012,7 +1081,10 @@ bool WorldImpl::Restore(const WorldSnapshot& s, std::string* error) {
     o.rest_timer = d[k];
     o.at_rest = d[k + 1] != 0.0;
     o.consecutive_resets = static_cast<int>(d[k + 2]);
-    k += 3;
+    o.probe_valid = d[k + 3] != 0.0;
+    o.probe_t = d[k + 4];
+    o.probe_u = Vector3d(d[k + 5], d[k + 6], d[k + 7]);
+    k += 8;
   }
   time_s_ = s.time_s;
   frames_ = s.frames;

@@ -194,6 +194,97 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   }
 }
 
+// A neutrally buoyant body (mass rho V) in air accelerating uniformly,
+// u = a t x: the undisturbed pressure gradient -dp/dx = rho a pushes it as it
+// pushes the air it displaces, so it accelerates with the air and the
+// relative wind stays near zero (Maxey & Riley 1983: a neutrally buoyant
+// particle follows the flow). Without that force only drag can accelerate
+// it, which needs a relative wind w with q C_D A = rho V a.
+TEST(AeroLoads, NeutrallyBuoyantBodyFollowsAcceleratingAir) {
+  const double a = 20.0, edge = 0.5, volume = edge * edge * edge;
+  auto lag_after = [&](bool pressure_gradient, double seconds) {
+    WorldParams p;
+    p.ground.deck_height_m = -1000.0;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "box";
+    s.dimensions = {edge, edge, edge};
+    s.mass_kg = kRho * volume;
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    core::UniformFlow air({0, 0, 0});
+    while (world->time_s() + 0.5 * kFrame < seconds) {
+      air.set_velocity({a * world->time_s(), 0, 0});
+      world->Step(air, kFrame);
+    }
+    ObjectPose pose;
+    world->Pose(h, &pose);
+    return a * world->time_s() - pose.velocity.x();
+  };
+  // With the force: the flow is sampled once per frame and its rate of
+  // change is a backward difference, so the body sees each frame's
+  // acceleration one frame late and trails the air by at most one frame's
+  // change, a dt = 1.16 m/s (drag on that lag only pulls it closer).
+  const double with = lag_after(true, 1.0);
+  EXPECT_LT(std::abs(with), 1.05 * a * kFrame);
+  // Without it, drag alone must supply rho V a: q C_D A = rho V a gives
+  // w = sqrt(2 V a / (C_D A)) >= 2.6 m/s for any face C_D <= 3 (Newtonian
+  // front 2 plus base suction 0.6 and side friction): more than twice the lag above.
+  const double without = lag_after(false, 1.0);
+  EXPECT_GT(without, std::sqrt(2.0 * volume * a / (3.0 * edge * edge)));
+}
+
+// In a steady linear flow u = A x (a stagnation flow, A = diag(-k, 0, k)),
+// the air at x accelerates at Du/Dt = A A x, so a body displacing V takes
+// rho V A A x more than the drag of its relative wind. A heavy sphere barely
+// moves in one frame, so the difference between worlds with and without the
+// force is that force times the frame over the mass (the probes' central
+// differences are exact in a linear flow).
+TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
+  class Stagnation final : public core::FlowField {
+   public:
+    void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& x,
+                  Eigen::Ref<Eigen::Matrix3Xd> u) override {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) u.col(j) = Eigen::Vector3d(-2.0 * x(0, j), 0, 2.0 * x(2, j));
+    }
+  };
+  const double r = 0.5, m = 100.0, k = 2.0;
+  const Eigen::Vector3d x0(3.0, 0.0, 2.0);
+  auto velocity_after_frame = [&](bool pressure_gradient) {
+    WorldParams p;
+    p.gravity_m_s2 = 0.0;
+    p.ground.deck_height_m = -1000.0;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "ball";
+    s.shape = ShapeKind::kSphere;
+    s.dimensions = {r, 0, 0};
+    s.mass_kg = m;
+    s.initial_position = x0;
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    Stagnation flow;
+    world->Step(flow, kFrame);
+    ObjectPose pose;
+    world->Pose(h, &pose);
+    return pose.velocity;
+  };
+  const double volume = 4.0 / 3.0 * kPi * r * r * r;
+  const Eigen::Vector3d expected = kRho * volume * k * k * x0 * kFrame / m;
+  const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
+  // 1 %: the drag differs between the two runs only through the 5e-3 m/s
+  // velocity difference against a 7.2 m/s relative wind (second order).
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
+  }
+}
+
 TEST(AeroLoads, ShearFlowGivesTheAnalyticMoment) {
   auto world = MakeWorld(0.0);
   const double a = 0.5, z0 = 4.0, k = 3.0;  // Cube edge (m), centre height (m), shear (1/s).
@@ -311,8 +402,9 @@ TEST(AeroLoads, OneFlowBatchPerFrameForAllControlPoints) {
   testing::CountingFlow flow({1, 0, 0});
   world->Step(flow, kFrame);
   EXPECT_EQ(flow.calls, 1);
-  // 24 points per box (6 faces x 4), 2 per cable link.
-  EXPECT_EQ(flow.last_points, 3 * 24 + 2 * 20);
+  // 24 points per box (6 faces x 4) and 7 pressure-gradient probes, 2 per
+  // cable link (no probes: a cable takes no pressure-gradient force).
+  EXPECT_EQ(flow.last_points, 3 * (24 + 7) + 2 * 20);
   EXPECT_EQ(world->control_point_count(), flow.last_points);
 }
 
@@ -375,8 +467,8 @@ TEST(AeroLoads, CapsuleFallsAndFlowCanBeSampledEverySubstep) {
   testing::CountingFlow flow({0, 0, 0});
   world->Step(flow, kFrame);
   EXPECT_EQ(flow.calls, p.substeps_per_frame);
-  // 32 side points + 2 x 64 hemisphere panels.
-  EXPECT_EQ(flow.last_points, 32 + 128);
+  // 32 side points + 2 x 64 hemisphere panels + 7 pressure-gradient probes.
+  EXPECT_EQ(flow.last_points, 32 + 128 + 7);
   // Many frames of falling in still air stay finite and below free fall.
   for (int f = 0; f < 100; ++f) world->Step(flow, kFrame);
   ObjectPose pose;

@@ -20,9 +20,10 @@ constexpr double kFrame = 1.0 / 17.19;  // UH-60A blade passage (s).
 constexpr double kRho = 1.225;
 constexpr double kG = 9.80665;
 
-std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}) {
+std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_gradient = true) {
   WorldParams p;
   p.ground = ground;
+  p.pressure_gradient_force = pressure_gradient;
   std::string err;
   auto w = World::Create(p, &err);
   EXPECT_NE(w, nullptr) << err;
@@ -52,7 +53,12 @@ struct SlideResult {
   double tilt;
 };
 SlideResult SlideAt(double wind_factor) {
-  auto world = MakeWorld();
+  // The wind is switched on in one frame: the pressure gradient of air
+  // accelerating by U in dt kicks the box by rho V U / m = 0.18 m/s (a real
+  // gust's impulse, tested in aero_loads_test), which slides it 2 cm below
+  // the steady threshold. The thresholds here are for a steady wind, so
+  // that force is off.
+  auto world = MakeWorld({}, false);
   const double a = 0.5, m = 10.0, mu = 0.5;
   ObjectSpec s;
   s.object_id = "cube";

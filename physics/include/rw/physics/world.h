@@ -25,7 +25,9 @@
 // WorldParams::ground_shield_gap_m); cable links take the cross-flow model.
 // Rigid bodies also take their buoyancy rho g V (the hydrostatic pressure,
 // which the panel loads, referred to one static pressure, leave out): 21 %
-// of the weight of a 1 kg, 1 x 2 x 3 ft box, < 2 % for most objects.
+// of the weight of a 1 kg, 1 x 2 x 3 ft box, < 2 % for most objects; and the
+// rest of the undisturbed flow's pressure gradient, rho V Du/Dt
+// (WorldParams::pressure_gradient_force).
 //
 // Thread safety: a World is not thread safe; distinct Worlds may be used from
 // distinct threads (ODE is initialized once per process and per thread, and
@@ -90,6 +92,16 @@ struct WorldParams {
   // modelling choice, not a measured value: the Figure 10 outcome
   // (tests/physics/rotorwash_test.cc) is the same from 0.02 to 1 m.
   double ground_shield_gap_m = 0.05;
+  // Pressure-gradient (Froude-Krylov) force of the undisturbed flow on rigid
+  // bodies, rho V Du/Dt at the centre of volume: the air's own acceleration
+  // (a tip vortex's low-pressure core passing over a box, the wall jet's
+  // deceleration) pushes a body as it pushes the air it displaces. The panel
+  // loads see only the relative wind and leave it out. Du/Dt from 7 extra
+  // flow samples per body per batch (centre and +-h along x, y, z, h = half
+  // the cube root of the volume) and the change of the centre sample between
+  // batches. It matters for light bulky objects (a 1 kg, 1 x 2 x 3 ft box
+  // displaces 0.2 kg of air) and not for dense ones; cables take none.
+  bool pressure_gradient_force = true;
   double rest_speed_m_s = 0.05;      // Speed (m/s) below which a body may be at rest.
   double rest_angular_speed_rad_s = 0.1;  // Angular speed (rad/s) below which a body may be at rest.
   double rest_time_s = 0.5;          // Time (s) below both thresholds before at_rest is reported.
