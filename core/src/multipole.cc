@@ -541,13 +541,14 @@ class Engine {
     // A far segment's expansion drops its core factor, which is exact only
     // away from the segment's whole line (the kernel's h is the distance to
     // the infinite line): near the line's extension F < 1 changes the
-    // contribution by up to ~0.35 r_c / d of it. Below 1e-5 that matters, so
-    // every segment's line is checked against the target cell (the tests
-    // measure errors within the request without it above 1e-5), and with
+    // contribution by up to ~0.35 r_c / d of it. Below 5e-5 that matters, so
+    // every segment's line is checked against the target cell (segments cut
+    // at 0.25 leaf radii at 1e-5: 1.0e-5 without the check, 3.7e-6 with it;
+    // errors within the request without it from 1e-4 up), and with
     // small leaves at any request (many more far pairs: 600 random segments
     // at 1e-4 with one item per leaf, 3.6e-4 without the check, 2.1e-5 with
     // it and the orders OrderFor adds).
-    line_check_ = model != CoreModel::kSingular && (options_.relative_error < 1e-5 || small_leaves_);
+    line_check_ = model != CoreModel::kSingular && (options_.relative_error < 5e-5 || small_leaves_);
   }
 
   // Builds the source tree and the moments of particles.

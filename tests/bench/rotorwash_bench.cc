@@ -453,6 +453,8 @@ void BM_CostGrowth(benchmark::State& state) {
   }
   state.counters["segments"] = s.size();
   state.counters["targets"] = markers;
+  state.counters["near_pairs"] = static_cast<double>(ev.stats().near_interactions);
+  state.counters["m2l"] = static_cast<double>(ev.stats().m2l);
 }
 BENCHMARK(BM_CostGrowth)->Arg(6)->Arg(60)->Arg(600)->ArgName("per_turn")->MinTime(0.5)->Unit(benchmark::kMillisecond);
 

@@ -406,7 +406,7 @@ TEST(MultipoleTest, SegmentsCutIntoPiecesMeetRequestedError) {
   t.conservativeResize(3, field + nodes);
   for (int i = 0; i < nodes; ++i) t.col(field + i) = s.a.col(i);
   const Eigen::Matrix3Xd ref = Direct(s, CoreModel::kVatistas2, t);
-  for (double radii : {0.25, 1.5}) for (double eps : {1e-3, 1e-4, 1e-6}) {
+  for (double radii : {0.25, 1.5}) for (double eps : {1e-3, 1e-4, 1e-5, 1e-6}) {
     MultipoleOptions o;
     o.relative_error = eps;
     o.auto_direct = false;

@@ -12,7 +12,7 @@
 // or 0.6 with one order more where that meets the request for less work,
 // e.g. 1e-3 with leaves of >= 16 items) and the gap between them exceeds the distance at which the core factor
 // differs from 1 by less than the requested error (so cores never enter an
-// expansion); below 1e-5 the target cell must also clear the core cylinder
+// expansion); below 5e-5 the target cell must also clear the core cylinder
 // about every segment's line (the kernel's h is the distance to the line).
 // Moments are computed only for the source cells some translation reads
 // (after the traversal), and a leaf no far field reaches skips its L2P.
