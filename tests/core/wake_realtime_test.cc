@@ -63,14 +63,16 @@ SeriesStats Stats(const std::vector<double>& x, int block) {
 // mean tip-vortex radius at ages of 1 to 1.5 turns.
 struct OgeSamples {
   std::vector<double> disk, far, tip;
+  std::vector<double> root_r, root_z;  // Root-trailer markers (root_trailer only).
   long long nonfinite = 0;
 };
 
-OgeSamples RunOge(int k, double seconds) {
+OgeSamples RunOge(int k, double seconds, bool root_trailer = false, double form_s = 2.8) {
   WakeParams p;
   p.ground_plane = false;
   p.turns = 8.0;
   p.release_steps_per_convection_step = k;
+  p.root_trailer = root_trailer;
   const double hub = 300.0;
   WakeRun run = MakeRun(p, hub);
   DirectEvaluator ev(test::ThreadedFor(2));
@@ -79,23 +81,37 @@ OgeSamples RunOge(int k, double seconds) {
   const double turn = 2.0 * kPi / kOmega;
   for (int f = 0; f * kFrame < seconds; ++f) {
     StepWake(*run.model, run.inputs, *run.state, ev, kFrame);
-    if (f * kFrame < 2.8) continue;  // 8 turns = 1.9 s: let the wake form.
+    if (f * kFrame < form_s) continue;  // 8 turns = 1.9 s: let the wake form.
     flow.Refresh();
     out.disk.push_back(DiskMeanW(flow, hub));
     Eigen::Matrix3Xd q(3, 1), u(3, 1);
     q.col(0) << 0.0, 0.0, hub - 1.5 * kR;
     flow.Velocity(q, u);
     out.far.push_back(u(2, 0));
-    double r = 0.0;
-    int n = 0;
+    double r = 0.0, rr = 0.0, rz = 0.0;
+    int n = 0, nr = 0;
     for (int fil = 0; fil < run.model->filament_count(); ++fil)
       for (int j = 0; j <= run.state->live_segments_per_filament(); ++j) {
         const double age = run.state->NodeAge(fil, j);
+        const Eigen::Vector3d x = run.state->Node(fil, j);
+        if (run.model->filaments()[fil].root) {
+          // Root markers from a quarter to half a turn old: the young root
+          // vortex, where the frame step's first convection step matters.
+          if (age < 0.25 * turn || age > 0.5 * turn) continue;
+          rr += x.head<2>().norm() / kR;
+          rz += (hub - x.z()) / kR;
+          ++nr;
+          continue;
+        }
         if (age < turn || age > 1.5 * turn) continue;
-        r += run.state->Node(fil, j).head<2>().norm() / kR;
+        r += x.head<2>().norm() / kR;
         ++n;
       }
     out.tip.push_back(r / n);
+    if (nr > 0) {
+      out.root_r.push_back(rr / nr);
+      out.root_z.push_back(rz / nr);
+    }
   }
   out.nonfinite = run.state->nonfinite_nodes();
   return out;
@@ -152,6 +168,48 @@ TEST(WakeRealtimeTest, FrameStepHoverMatchesFineStep) {
   // at the far end of its own 1.9 s of wake.
   EXPECT_NEAR(far_b.mean, far_a.mean, 0.15 * std::abs(far_a.mean));
   EXPECT_LT(far_b.mean, -1.5 * vh);
+}
+
+TEST(WakeRealtimeTest, FrameStepWithRootTrailersMatchesFineStep) {
+  // The same comparison with the inboard (root) trailers on (what the
+  // Figure 14 cable test flies): the root vortices, of opposite sign,
+  // released at the root cut-out, are close to the young tip vortices of the
+  // blade ahead and to each other, so the frame step's first convection
+  // step (from the wake extrapolated to each marker's release time) is
+  // tested hardest there. 4 s of samples after 2.2 s of formation.
+  const double vh = Vh();
+  const double seconds = 6.2;
+  const OgeSamples fine = RunOge(1, seconds, true, 2.2), frame = RunOge(5, seconds, true, 2.2);
+  const int block = 17;
+  const SeriesStats disk_a = Stats(fine.disk, block), disk_b = Stats(frame.disk, block);
+  const SeriesStats tip_a = Stats(fine.tip, block), tip_b = Stats(frame.tip, block);
+  const SeriesStats rr_a = Stats(fine.root_r, block), rr_b = Stats(frame.root_r, block);
+  const SeriesStats rz_a = Stats(fine.root_z, block), rz_b = Stats(frame.root_z, block);
+  std::printf("root trailers: disk-mean w fine %.4f frame %.4f v_h; tip radius fine %.4f frame %.4f R\n",
+              disk_a.mean / vh, disk_b.mean / vh, tip_a.mean, tip_b.mean);
+  std::printf("root vortex at 1/4-1/2 turn: radius fine %.4f +- %.4f frame %.4f +- %.4f R, depth "
+              "fine %.4f +- %.4f frame %.4f +- %.4f R\n",
+              rr_a.mean, rr_a.standard_error, rr_b.mean, rr_b.standard_error, rz_a.mean,
+              rz_a.standard_error, rz_b.mean, rz_b.standard_error);
+  EXPECT_EQ(fine.nonfinite, 0);
+  EXPECT_EQ(frame.nonfinite, 0);
+  ASSERT_FALSE(fine.root_r.empty());
+  ASSERT_FALSE(frame.root_r.empty());
+  // Disk inflow and tip contraction: the bounds of the tip-only test above,
+  // for the same reasons.
+  EXPECT_NEAR(disk_b.mean, disk_a.mean, 0.06 * vh);
+  EXPECT_NEAR(tip_b.mean, tip_a.mean, 0.02);
+  // The young root vortex: released at the cut-out and carried down, it is
+  // 0.10-0.20 R deep by a quarter to half a turn if it moved at v_h (v_h t
+  // / R, t = 0.058-0.116 s; measured 0.12 R mean: the inflow near the root is
+  // lower). Its mean position over that quarter turn of ages is sampled
+  // from different marker histories by the frame step (one convection step
+  // per 90 deg of release azimuth): bound the difference by a tenth of the
+  // mean depth travelled, 0.015 R (0.12 m), in depth, and by 0.015 R, one to
+  // two core radii of the young vortex, in radius. Measured: depth 0.1225
+  // vs 0.1300 R, radius 0.2134 vs 0.2097 R.
+  EXPECT_NEAR(rr_b.mean, rr_a.mean, 0.015);
+  EXPECT_NEAR(rz_b.mean, rz_a.mean, 0.015);
 }
 
 // Hover in ground effect (hub 7.62 m), wake long enough to reach 4.5 R:
