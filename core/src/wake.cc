@@ -74,6 +74,8 @@ std::unique_ptr<WakeModel> WakeModel::Create(std::vector<AircraftType> aircraft,
     return fail("wake model: min_height_above_plane_m must be >= 0");
   if (!(params.max_stretch >= 0.0))
     return fail("wake model: max_stretch must be >= 0 (0 disables the cut)");
+  if (!(params.stretch_window_rad >= 0.0 && params.stretch_window_rad <= 2.0 * kPi))
+    return fail("wake model: stretch_window_rad must be in [0, 2 pi]");
   if (!(params.release_steps_per_convection_step >= 1 &&
         params.release_steps_per_convection_step <= 64))
     return fail("wake model: release_steps_per_convection_step must be in [1, 64]");
@@ -377,7 +379,7 @@ struct WakeAccess {
       s.origin_.col(sl) = pose.position + pose.orientation * rot.spec->hub_offset_m;
     }
     UpdateWallJetDecay(m, s);
-    CutOverstretched(m, s);
+    CutOverstretched(m, s, s.steps_ + 1);
     s.time_s_ += dt;
     ++s.steps_;
   }
@@ -425,7 +427,19 @@ struct WakeAccess {
     }
   }
 
-  static void CutOverstretched(const WakeModel& m, WakeState& s) {
+  // Over-stretch cut (WakeParams::max_stretch, stretch_window_rad). The
+  // filament is read in pieces of consecutive segments released within one
+  // window of release azimuth (fixed to the release clock, so a piece keeps
+  // its segments as it ages); a piece whose end-to-end chord exceeds
+  // max_stretch x (r + R) x its azimuth extent, r the distance of the
+  // chord's midpoint from the ring centre, loses the circulation of all its
+  // segments for good. The chord of a fixed azimuth extent converges as the
+  // azimuth step is refined, while single segments do not: a finer filament
+  // grows kinks between neighbouring markers, which lengthen segments (and
+  // the filament's arc length) without moving a piece's ends apart.
+  // steps_after: release steps taken at the end of this step (node k was
+  // released at step steps_after - k).
+  static void CutOverstretched(const WakeModel& m, WakeState& s, long long steps_after) {
     const WakeParams& p = m.params();
     if (!(p.max_stretch > 0.0)) return;
     const Eigen::Vector3d drift = s.env_.Freestream();
@@ -433,18 +447,35 @@ struct WakeAccess {
       const int rotor = m.filaments()[f].rotor;
       const double radius = m.rotors()[rotor].spec->radius_m;
       const double dpsi = s.omega_[rotor] * m.time_step_s();
-      for (int k = 0; k < s.live_; ++k) {
-        const int sl = s.Slot(f, k);
-        if (s.decay_[sl] == 0.0) continue;
-        const Eigen::Vector3d a = s.nodes_.col(sl);
-        const Eigen::Vector3d b = s.nodes_.col(s.Slot(f, k + 1));
-        const Eigen::Vector3d c = s.origin_.col(sl) + s.age_[sl] * drift;
-        const Eigen::Vector3d mid = 0.5 * (a + b);
-        const double r = std::hypot(mid.x() - c.x(), mid.y() - c.y());
-        if ((b - a).norm() > p.max_stretch * (r + radius) * dpsi) {
-          s.decay_[sl] = 0.0;
-          ++s.cut_segments_;
+      const long long per_piece =
+          dpsi > 0.0 ? std::max(1LL, std::llround(p.stretch_window_rad / dpsi)) : 1LL;
+      // Segment k (nodes k, k + 1) belongs to piece (steps_after - 1 - k) / per_piece.
+      int k0 = 0;
+      while (k0 < s.live_) {
+        const long long piece = (steps_after - 1 - k0) / per_piece;
+        int k1 = k0;
+        bool live = s.decay_[s.Slot(f, k0)] != 0.0;
+        while (k1 + 1 < s.live_ && (steps_after - 2 - k1) / per_piece == piece) {
+          ++k1;
+          live = live || s.decay_[s.Slot(f, k1)] != 0.0;
         }
+        if (live) {
+          const int sl = s.Slot(f, k0);
+          const Eigen::Vector3d a = s.nodes_.col(sl);
+          const Eigen::Vector3d b = s.nodes_.col(s.Slot(f, k1 + 1));
+          const Eigen::Vector3d c = s.origin_.col(sl) + s.age_[sl] * drift;
+          const Eigen::Vector3d mid = 0.5 * (a + b);
+          const double r = std::hypot(mid.x() - c.x(), mid.y() - c.y());
+          if ((b - a).norm() > p.max_stretch * (r + radius) * (k1 - k0 + 1) * dpsi) {
+            for (int k = k0; k <= k1; ++k) {
+              const int slk = s.Slot(f, k);
+              if (s.decay_[slk] == 0.0) continue;
+              s.decay_[slk] = 0.0;
+              ++s.cut_segments_;
+            }
+          }
+        }
+        k0 = k1 + 1;
       }
     }
   }
@@ -624,7 +655,7 @@ struct WakeAccess {
       }
     }
     UpdateWallJetDecay(m, s);
-    CutOverstretched(m, s);
+    CutOverstretched(m, s, s.steps_ + mr);
     s.time_s_ += big_h;
     s.steps_ += mr;
   }

@@ -69,14 +69,29 @@ struct WakeParams {
   // Smallest height (m) of a marker above the plane: markers that a time step
   // would push below it are put back (guards the inviscid image collapse).
   double min_height_above_plane_m = 0.05;
-  // Over-stretch cut: a segment longer than max_stretch x (r + R) x the
-  // rotor's azimuth step, r its distance from its ring's centre, loses its
-  // circulation for good. A ring spreading to radius r has segments of
-  // r x azimuth step, so this only cuts segments whose two ends have been
-  // torn apart (e.g. one end re-ingested by the rotor while the other rolled
-  // out along the ground), which the straight-segment discretization can no
-  // longer represent.
+  // Over-stretch cut (dimensionless): the filament is read in pieces of
+  // consecutive segments released within stretch_window_rad of blade
+  // azimuth; a piece whose end-to-end chord is longer than max_stretch x
+  // (r + R) x its azimuth extent, r the distance of the chord's midpoint
+  // from its ring's centre, R the rotor radius, loses the circulation of all
+  // its segments for good. A ring spreading to radius r has a chord of about
+  // r x that extent, so this only cuts pieces whose ends have been torn
+  // apart (e.g. one end re-ingested by the rotor while the other rolled out
+  // along the ground), which the straight-segment discretization can no
+  // longer represent. 0 disables the cut.
   double max_stretch = 2.0;
+  // Azimuth extent of the pieces the over-stretch cut measures (rad), in
+  // [0, 2 pi], rounded to a whole number (>= 1) of azimuth steps. Default
+  // 36 deg (two default azimuth steps): the outcome then converges as the
+  // azimuth step is refined (UH-60A at 25 ft, one convection step per
+  // frame, last 4 s of 14 s: 2.0 / 1.8 / 2.9 % of the released filament cut
+  // at 18 / 9 / 4.5 deg; tests/core/wake_convergence_test.cc). A window of
+  // one azimuth step or less (e.g. 0) cuts single segments longer than
+  // max_stretch x (r + R) x the azimuth step, the criterion of earlier
+  // versions, which is not converged (17 / 63 / 97 %: a finer filament
+  // grows kinks between neighbouring markers that lengthen single segments
+  // without tearing the filament apart).
+  double stretch_window_rad = 2.0 * 3.14159265358979323846 / 10.0;
   // Release steps (azimuth steps) covered by one convection step, in
   // [1, 64]. 1 (default): every azimuth step is one Heun step (two
   // evaluations of all markers). K > 1 ("frame step"): one Heun step covers
