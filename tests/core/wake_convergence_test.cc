@@ -54,20 +54,24 @@ struct CutRun {
   std::vector<std::vector<double>> outwash;  // [station][sample] (m/s).
   long long cut_in_window = 0;       // Segments cut during the window.
   long long released_in_window = 0;  // Segments released during the window.
-  int segments_per_piece = 1;        // Segments of one cut piece.
+  // Circulation the cut removed during the window, in units of the bound
+  // circulation times one segment: the sum over cut segments of |Gamma| /
+  // Gamma_bound (fade and wall-jet decay included), taken the frame before.
+  double cut_circulation = 0.0;
+  // Sum over cut events (the pieces cut at once) of the square of their
+  // share in cut_circulation, for its Poisson variance.
+  double cut_circulation_sq = 0.0;
   long long nonfinite = 0;
-  // Returns the fraction of the filament released during the window whose
-  // circulation the cut removed, a fraction of released azimuth and
-  // therefore comparable between azimuth steps.
-  double CutFraction() const {
-    return static_cast<double>(cut_in_window) / static_cast<double>(released_in_window);
-  }
-  // Returns the Poisson standard deviation of CutFraction(): the cut
-  // removes whole pieces, so the events are the cut pieces (at least one).
-  double CutFractionSd() const {
-    const double pieces = static_cast<double>(cut_in_window) / segments_per_piece;
-    return std::sqrt(std::max(pieces, 1.0)) * segments_per_piece /
-           static_cast<double>(released_in_window);
+  // Returns the share of the circulation released during the window that
+  // the cut removed: a share of released azimuth weighted by strength, and
+  // therefore comparable between azimuth steps. (The plain count of cut
+  // segments is not: most cut segments are the faded free end of the wake,
+  // the last ~2 segments of each filament, whose circulation is ~0.)
+  double CutShare() const { return cut_circulation / static_cast<double>(released_in_window); }
+  // Returns the standard deviation of CutShare() if the cut events are
+  // independent (a compound Poisson process: variance = sum of squares).
+  double CutShareSd() const {
+    return std::sqrt(cut_circulation_sq) / static_cast<double>(released_in_window);
   }
 };
 
@@ -90,8 +94,8 @@ CutRun RunCase(double az_deg, double stretch_window_rad) {
   DirectEvaluator field_ev(pf);
   WakeFlowField flow(*run.model, *run.state, field_ev);
   CutRun o;
-  o.segments_per_piece =
-      std::max(1, static_cast<int>(std::lround(stretch_window_rad / p.azimuth_step_rad)));
+  const long long per_piece =
+      std::max(1LL, std::llround(stretch_window_rad / p.azimuth_step_rad));
   const int nr = static_cast<int>(o.radii_m.size()), naz = 8;
   Eigen::Matrix3Xd q(3, nr * naz), u(3, nr * naz);
   for (int i = 0; i < nr; ++i)
@@ -100,15 +104,51 @@ CutRun RunCase(double az_deg, double stretch_window_rad) {
       q.col(i * naz + a) << o.radii_m[i] * std::cos(t), o.radii_m[i] * std::sin(t), 1.0;
     }
   o.outwash.assign(nr, {});
+  const int nf = run.model->filament_count();
+  const int max_k = run.model->segments_per_filament();
+  // |Gamma| / Gamma_bound of every segment the frame before, by filament
+  // and segment index, and the release steps taken then.
+  std::vector<double> prev(static_cast<std::size_t>(nf) * max_k, 0.0), now(prev.size(), 0.0);
+  long long prev_steps = 0;
   const double duration = 14.0, window = 4.0;
   long long cut0 = -1, released0 = 0;
   for (int f = 0; f * kFrame < duration; ++f) {
     StepWake(*run.model, run.inputs, *run.state, wake_ev, kFrame);
-    if (f * kFrame < duration - window) continue;
-    if (cut0 < 0) {
+    const long long steps = run.state->steps();
+    const int live = run.state->live_segments_per_filament();
+    const double gb = run.state->bound_circulation(0);
+    const bool in_window = f * kFrame >= duration - window;
+    if (in_window && cut0 < 0) {
       cut0 = run.state->cut_segments();
-      released0 = run.state->steps() * run.model->filament_count();
+      released0 = steps * nf;
     }
+    for (int fi = 0; fi < nf; ++fi) {
+      // Newly cut pieces of this frame: segment k was segment k - shift.
+      const long long shift = steps - prev_steps;
+      long long piece = -1;
+      double piece_share = 0.0;
+      for (int k = 0; k < live; ++k) {
+        double g, rc;
+        WakeSegmentProperties(*run.model, *run.state, fi, k, &g, &rc);
+        now[fi * max_k + k] = std::abs(g) / gb;
+        const long long k_prev = k - shift;
+        const double before = k_prev >= 0 ? prev[fi * max_k + k_prev] : 1.0;
+        if (!in_window || g != 0.0 || before == 0.0) continue;
+        // Piece of the segment released at step steps - k (as in wake.cc).
+        const long long id = (steps - 1 - k) / per_piece;
+        if (id != piece) {
+          o.cut_circulation_sq += piece_share * piece_share;
+          piece = id;
+          piece_share = 0.0;
+        }
+        piece_share += before;
+        o.cut_circulation += before;
+      }
+      o.cut_circulation_sq += piece_share * piece_share;
+    }
+    std::swap(prev, now);
+    prev_steps = steps;
+    if (!in_window) continue;
     flow.Refresh();
     flow.Velocity(q, u);
     for (int i = 0; i < nr; ++i) {
@@ -121,34 +161,38 @@ CutRun RunCase(double az_deg, double stretch_window_rad) {
     }
   }
   o.cut_in_window = run.state->cut_segments() - cut0;
-  o.released_in_window = run.state->steps() * run.model->filament_count() - released0;
+  o.released_in_window = run.state->steps() * nf - released0;
   o.nonfinite = run.state->nonfinite_nodes();
   return o;
 }
 
-// Returns the tolerance on the difference of the cut fractions of a and b:
-// three combined Poisson standard deviations (99.7 %).
+// Returns the tolerance on the difference of the cut shares of a and b:
+// three combined standard deviations (99.7 %).
 double CutTolerance(const CutRun& a, const CutRun& b) {
-  return 3.0 * std::hypot(a.CutFractionSd(), b.CutFractionSd());
+  return 3.0 * std::hypot(a.CutShareSd(), b.CutShareSd());
+}
+
+void PrintCut(const char* label, const CutRun& r) {
+  std::printf("%s: cut %.2f %% +- %.2f of the released circulation (%lld of %lld segments)\n",
+              label, 100.0 * r.CutShare(), 100.0 * r.CutShareSd(), r.cut_in_window,
+              r.released_in_window);
 }
 
 TEST(WakeConvergenceTest, OverStretchCutAndOutwashConvergeInTheAzimuthStep) {
   const double window = WakeParams().stretch_window_rad;
   const CutRun coarse = RunCase(18.0, window), fine = RunCase(9.0, window);
-  std::printf("cut %.2f %% +- %.2f (18 deg, %lld of %lld) vs %.2f %% +- %.2f (9 deg, %lld of %lld)\n",
-              100.0 * coarse.CutFraction(), 100.0 * coarse.CutFractionSd(), coarse.cut_in_window,
-              coarse.released_in_window, 100.0 * fine.CutFraction(), 100.0 * fine.CutFractionSd(),
-              fine.cut_in_window, fine.released_in_window);
+  PrintCut("18 deg", coarse);
+  PrintCut("9 deg", fine);
   EXPECT_EQ(coarse.nonfinite, 0);
   EXPECT_EQ(fine.nonfinite, 0);
-  // The fraction of the filament cut is a property of the flow (pieces torn
-  // apart), so it must agree between the two discretizations within the
-  // counting scatter (measured 2.0 % vs 1.8 %, tolerance 2.2 points).
-  EXPECT_NEAR(fine.CutFraction(), coarse.CutFraction(), CutTolerance(coarse, fine));
-  // And it stays a guard: the cut removes less than 5 % of what is released
-  // (more would be reshaping the wall jet, see wake_test.cc).
-  EXPECT_LT(coarse.CutFraction(), 0.05);
-  EXPECT_LT(fine.CutFraction(), 0.05);
+  // The share of the circulation cut is a property of the flow (pieces
+  // torn apart), so it must agree between the two discretizations within
+  // the scatter of the few events (measured 0.09 % vs 0.08 %, standard
+  // deviations 0.02 / 0.03, tolerance 0.11 points), and stay a guard: under
+  // 5 % (more would be reshaping the wall jet, see wake_test.cc).
+  EXPECT_NEAR(fine.CutShare(), coarse.CutShare(), CutTolerance(coarse, fine));
+  EXPECT_LT(coarse.CutShare(), 0.05);
+  EXPECT_LT(fine.CutShare(), 0.05);
   for (std::size_t i = 0; i < coarse.radii_m.size(); ++i) {
     // 8 blocks of 8 frames (0.47 s, several wall-jet vortex passages: block
     // means nearly independent) per run.
@@ -159,8 +203,8 @@ TEST(WakeConvergenceTest, OverStretchCutAndOutwashConvergeInTheAzimuthStep) {
     // 7 degrees of freedom, 99 % two-sided) plus 3 % for the wake's own
     // discretization error of the mean outwash (18 vs 30 deg steps differ
     // by < 3 % out to 3.25 R, wake_test.cc; halving the step again should
-    // change less). Measured 18.45 / 10.14 / 5.69 vs 18.42 / 10.46 / 6.06
-    // m/s (standard errors 0.02-0.14).
+    // change less). Measured 18.39 / 10.17 / 5.85 vs 18.53 / 10.65 / 5.76
+    // m/s (standard errors 0.03-0.12; the 20 m pair uses 0.48 of its 0.81).
     const double tol = 3.5 * std::hypot(a.standard_error, b.standard_error) + 0.03 * a.mean;
     EXPECT_NEAR(b.mean, a.mean, tol) << "r = " << coarse.radii_m[i] << " m";
   }
@@ -171,15 +215,27 @@ TEST(WakeConvergenceTest, PerSegmentCutDoesNotConverge) {
   // before stretch_window_rad: a segment longer than 2 (r + R) x azimuth
   // step is cut): a finer filament develops more kinks between neighbouring
   // markers, each of which tears single segments, so the 9 deg wake cuts
-  // several times the fraction the 18 deg wake cuts (measured 63 % vs 17 %
-  // of the released filament) and the test above would fail by ~8x its
-  // tolerance. This is what the piece criterion fixes; it also shows that
-  // the comparison can fail.
+  // several times the share the 18 deg wake cuts and the comparison above
+  // fails by far more than its tolerance (measured 3.2 % vs 18.9 % of the
+  // released circulation, 20 % vs 64 % of the segments; 15.7 points against
+  // a tolerance of 1.8). This is what the piece criterion fixes; it also
+  // shows that the comparison can fail.
   const CutRun coarse = RunCase(18.0, 0.0), fine = RunCase(9.0, 0.0);
-  std::printf("per-segment cut: %.2f %% (18 deg) vs %.2f %% (9 deg), tolerance %.2f points\n",
-              100.0 * coarse.CutFraction(), 100.0 * fine.CutFraction(),
-              100.0 * CutTolerance(coarse, fine));
-  EXPECT_GT(fine.CutFraction() - coarse.CutFraction(), 3.0 * CutTolerance(coarse, fine));
+  PrintCut("per-segment cut, 18 deg", coarse);
+  PrintCut("per-segment cut, 9 deg", fine);
+  EXPECT_GT(fine.CutShare() - coarse.CutShare(), 3.0 * CutTolerance(coarse, fine));
+}
+
+TEST(WakeConvergenceTest, RejectsBadStretchWindow) {
+  std::string err;
+  WakeParams p;
+  for (double w : {-0.1, 7.0, std::nan("")}) {
+    p.stretch_window_rad = w;
+    EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr) << w;
+    EXPECT_NE(err.find("stretch_window_rad"), std::string::npos) << w;
+  }
+  p.stretch_window_rad = 0.0;  // The per-segment cut.
+  EXPECT_NE(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
 }
 
 }  // namespace

@@ -84,13 +84,14 @@ struct WakeParams {
   // [0, 2 pi], rounded to a whole number (>= 1) of azimuth steps. Default
   // 36 deg (two default azimuth steps): the outcome then converges as the
   // azimuth step is refined (UH-60A at 25 ft, one convection step per
-  // frame, last 4 s of 14 s: 2.0 / 1.8 / 2.9 % of the released filament cut
-  // at 18 / 9 / 4.5 deg; tests/core/wake_convergence_test.cc). A window of
-  // one azimuth step or less (e.g. 0) cuts single segments longer than
-  // max_stretch x (r + R) x the azimuth step, the criterion of earlier
-  // versions, which is not converged (17 / 63 / 97 %: a finer filament
-  // grows kinks between neighbouring markers that lengthen single segments
-  // without tearing the filament apart).
+  // frame, last 4 s of 14 s: 0.09 / 0.08 / 0.3 % of the circulation
+  // released then is cut at 18 / 9 / 4.5 deg, and the outwash agrees;
+  // tests/core/wake_convergence_test.cc). A window of one azimuth step or
+  // less (e.g. 0) cuts single segments longer than max_stretch x (r + R) x
+  // the azimuth step, the criterion of earlier versions, which is not
+  // converged (3.2 / 18.9 / 65 %: a finer filament grows kinks between
+  // neighbouring markers that lengthen single segments without tearing the
+  // filament apart). 30 and 36 deg steps are unchanged.
   double stretch_window_rad = 2.0 * 3.14159265358979323846 / 10.0;
   // Release steps (azimuth steps) covered by one convection step, in
   // [1, 64]. 1 (default): every azimuth step is one Heun step (two
