@@ -130,8 +130,9 @@ TEST(WakeRealtimeTest, FrameStepHoverMatchesFineStep) {
   // set-up). The frame step coarsens the time discretization 5x; allow it
   // twice that spread, 0.06 v_h (less than half the momentum-theory band).
   // This is a bound on a systematic difference, not on noise: measured fine
-  // 1.081 vs frame 1.125 v_h (standard errors 0.0003 / 0.002 v_h), so the
-  // frame step uses 3/4 of it.
+  // 1.081 vs frame 1.132 v_h (standard errors 0.0003 / 0.002 v_h), so the
+  // frame step uses 0.85 of it (1.125 with the per-segment cut of earlier
+  // versions).
   EXPECT_LT(disk_b.mean, -0.9 * vh);  // And in the fine test's band.
   EXPECT_GT(disk_b.mean, -1.4 * vh);
   EXPECT_NEAR(disk_b.mean, disk_a.mean, 0.06 * vh);
@@ -143,14 +144,21 @@ TEST(WakeRealtimeTest, FrameStepHoverMatchesFineStep) {
   // Far wake, 1.5 R below the disk (vortices ~3 blade passages old): here
   // neighbouring tip vortices ~0.6 m apart orbit each other at
   // Gamma / (pi d^2) ~ 20 rad/s, which a 0.058 s frame step resolves with
-  // omega H ~ 1.1 (Heun's phase error ~(omega H)^3 / 6 ~ 0.2 rad per step):
-  // pairing and the breakdown of the helix come earlier and the mean axial
-  // velocity there drops (measured fine 1.875 vs frame 1.683 v_h, -10 %; a
-  // repeated corrector, 3 evaluations, did not change it). A regression
-  // bound, not a physics tolerance: require the drop to stay below 15 %,
-  // and the value above the 1.5 v_h of a vortex cylinder without contraction
-  // at the far end of its own 1.9 s of wake.
-  EXPECT_NEAR(far_b.mean, far_a.mean, 0.15 * std::abs(far_a.mean));
+  // omega H ~ 1.1 (Heun's phase error ~(omega H)^3 / 6 ~ 0.2 rad per step).
+  // With the per-segment over-stretch cut of earlier versions the frame
+  // step's kinked filaments lost single segments there and the mean axial
+  // velocity dropped by 10 % (fine 1.875 vs frame 1.683 v_h); the piece cut
+  // (WakeParams::stretch_window_rad) only cuts pieces torn apart, and the
+  // two agree (measured 1.907 vs 1.902 v_h, standard errors 0.010 / 0.013
+  // v_h). Allow 4.0 combined standard errors (Student t, 6 blocks = 5
+  // degrees of freedom, 99 % two-sided) plus 3 % of the fine value for the
+  // 5x coarser time step (the disk inflow above differs by 4-5 %), 0.12
+  // v_h in all, which the old cut's 0.19 v_h would exceed;
+  // and keep the value above the 1.5 v_h of a vortex cylinder without
+  // contraction at the far end of its own 1.9 s of wake.
+  EXPECT_NEAR(far_b.mean, far_a.mean,
+              4.0 * std::hypot(far_a.standard_error, far_b.standard_error) +
+                  0.03 * std::abs(far_a.mean));
   EXPECT_LT(far_b.mean, -1.5 * vh);
 }
 
@@ -274,7 +282,8 @@ TEST(WakeRealtimeTest, FrameStepOutwashMatchesFineStep) {
   // wake's rate plus three Poisson standard deviations. The frame step does
   // tear more (its larger steps overshoot where markers pass close to other
   // vortices): measured 59 vs 37 here, 116 vs 87 to 5 R in 14 s, 533 vs 473
-  // at 18 deg steps (K = 5) in 14 s; 2x bounds that with margin, and a
+  // at 18 deg steps (K = 5) in 14 s with the per-segment cut of earlier
+  // versions (the piece cut leaves 30 deg steps unchanged); 2x bounds that with margin, and a
   // scheme that tore ever more would exceed it.
   std::printf("cut segments: fine %lld, frame %lld of %lld released; in the last 4 s: %lld, %lld\n",
               fine.cut, frame.cut, frame.released, fine.cut_in_window, frame.cut_in_window);
@@ -321,7 +330,8 @@ TEST(WakeRealtimeTest, LongRunStaysFiniteAndBounded) {
   std::printf("40 s in 4 m/s wind: cut fine %lld, frame %lld of %lld released\n", cut[0], cut[1],
               released[1]);
   EXPECT_EQ(released[0], released[1]);
-  // With a handful of cuts in either run (measured: 0 and 2 of ~14,000) the
+  // With a handful of cuts in either run (measured: 0 and 0 of ~14,000; 0 and 2 with the per-segment cut of
+  // earlier versions) the
   // Poisson scatter of the fine count is at least that of one event: allow
   // 1.5x plus three standard deviations of max(count, 1), plus the count
   // itself of a "rare" 1e-3 of the released segments.

@@ -163,19 +163,23 @@ std::string Describe(const CableRun& r) {
 // (blade-element momentum theory gives no inflow inboard of the cut-out,
 // which carries no thrust; wake_test.cc RootTrailerEmptiesTheInnerWake:
 // 0.4 v_h). 6 deg azimuth steps: the buffeting converges with the step
-// (free-end RMS in still air, 10 s runs: 1.22 / 0.62 / 0.31 / 0.27 m at
-// 18 / 9 / 6 / 4.5 deg; the flow's RMS at the hook 20 / 11 / 7 m/s at
-// 18 / 9 / 6 deg), and 6 deg is within 15 % of 4.5 deg at a quarter of
-// its cost. The wake reaches R along the
+// (free-end RMS in this case, 8 s runs: 0.83 / 1.49 / 1.71 / 1.62 m at
+// 18 / 9 / 6 / 4.5 deg), and 6 deg is within 6 % of 4.5 deg at a quarter
+// of its cost. (With the per-segment over-stretch cut of earlier versions,
+// which cut ever more of the root vortices as the step was refined, the
+// still-air RMS fell instead, 1.22 / 0.62 / 0.31 / 0.27 m, and this case
+// gave 0.29 m.) The wake reaches R along the
 // ground (TurnsToReach): the flow under the hub is set by the vortices
 // inside ~R of the axis (1.5 R changed the RMS by 8 %, within the run's scatter).
 // Nor is it the once-per-frame flow sample: four frames per blade passage
 // (3 ODE sub-steps each) gave RMS 0.34 m. The root vortices are strained
-// hard near the axis: the over-stretch guard (WakeParams::max_stretch)
-// cuts ~8,400 segments in a run, ~45 % of all released (the breakdown the
-// straight segments cannot follow; 430 with tip vortices only); with it
-// off, RMS 1.5 m, so the guard tempers the buffeting rather than making it.
-// Other set-ups (6 deg, root trailers, 3 m/s, 10 s; free-end RMS / max, m): hub
+// hard near the axis: the over-stretch guard (WakeParams::max_stretch,
+// 36 deg pieces) cuts ~4,300 segments in a run, ~23 % of all released
+// (the breakdown the straight segments cannot follow); the per-segment cut
+// of earlier versions took ~8,400 (45 %), and with no cut the RMS was
+// 1.5 m, so the buffeting is the root vortices', not the guard's.
+// Other set-ups, measured with the per-segment cut of earlier versions
+// (6 deg, root trailers, 3 m/s, 10 s; free-end RMS / max, m): hub
 // 20 ft 0.18 / 0.41; 15 m (out of ground effect) 0.92 / 1.68; hook 0.5 m
 // forward of the hub 0.33 / 0.64; no wind 0.33 / 0.62; hub 15 ft (hook 2 m
 // up, a third of the cable lying on the ground, held by friction) 0.012 /
@@ -218,15 +222,23 @@ TEST(RotorwashCable, Figure14CableDeflectsFarMoreInTheWashThanInTheWindAlone) {
   // the largest excursion; as the drag grows with the square of the cross
   // flow, that is the cable in a steady wind of sqrt(3) x 3 = 5.2 m/s or
   // more, a different regime, not a change within the scatter of one run
-  // (measured 11 x in RMS, 7 x in the maximum: 0.31 / 0.62 m; other
+  // (measured 62 x in RMS, 35 x in the maximum: 1.71 / 2.94 m; other
   // realizations of the chaotic inboard wake, wind 2.9 / 3.1 m/s or the hook
-  // 1 cm aside, gave RMS 0.23-0.55 m and max 0.51-1.02 m: 8 x and 6 x at
-  // the least, so 3 x holds with a margin of 2).
+  // 1 cm aside, gave RMS 1.10-1.96 m and max 2.27-2.86 m: 40 x and 27 x at
+  // the least. With the per-segment over-stretch cut of earlier versions:
+  // 0.29 / 0.64 m here, 0.23-0.55 / 0.51-1.02 m in those realizations, so
+  // 3 x held with a margin of 2 even then).
   EXPECT_GT(with.rms, 3.0 * without.rms);
   EXPECT_GT(with.max, 3.0 * without.max);
   // Still a hanging cable: attached (the ball joint's error, ERP-corrected,
-  // small against a 152 mm link), finite, never on the ground, no guard event.
-  EXPECT_LT(with.max_hook_error, 0.005);
+  // small against a 152 mm link), finite, never on the ground, no guard
+  // event. The joint's error is the constraint drift ERP corrects each
+  // sub-step, which grows with the load the joint carries: buffeted at a
+  // 57 deg mean lean (0.3 m RMS and 5 deg with the earlier cut) it measures
+  // 4.0 mm here and 5.0-6.7 mm in the realizations above (0.5 mm with the
+  // earlier cut). 1 cm, 7 % of a link, still means a joint that holds; a
+  // cable torn off its hook would be off by metres.
+  EXPECT_LT(with.max_hook_error, 0.01);
   EXPECT_TRUE(with.finite);
   EXPECT_EQ(with.mean_nodes_on_ground, 0.0);
   EXPECT_EQ(with.events, 0);
