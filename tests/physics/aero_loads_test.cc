@@ -285,6 +285,61 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
   }
 }
 
+// Near the landing surface the lower probe is under it, where a flow model
+// owes no physical air (an image system, or nothing): the vertical
+// derivative is then taken one-sided upward. A flow impinging on a deck at
+// height zd, u = (k x, 0, -k (z - zd)) above it and zero below, accelerates
+// the air at Du/Dt = k^2 (x, 0, z - zd); a flat heavy box hovering (no
+// gravity) with its lower probe under the deck must take rho V Du/Dt, which
+// the one-sided difference gives exactly in this linear flow (a central
+// difference across the deck would take u = 0 there: 18 % short in z and
+// -3.9 m/s^2 instead of 4 in x).
+TEST(AeroLoads, PressureGradientNextToTheDeckIsDifferencedUpward) {
+  constexpr double kDeck = 1.0, k = 2.0;
+  class Impinging final : public core::FlowField {
+   public:
+    void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& x,
+                  Eigen::Ref<Eigen::Matrix3Xd> u) override {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) {
+        const double z = x(2, j) - kDeck;
+        u.col(j) = z >= 0.0 ? Eigen::Vector3d(k * x(0, j), 0, -k * z) : Eigen::Vector3d::Zero();
+      }
+    }
+  };
+  const Eigen::Vector3d d(2.0, 2.0, 0.2);
+  const double m = 100.0, volume = d.prod();  // h = cbrt(0.8) / 2 = 0.46 m > 0.3 m.
+  const Eigen::Vector3d x0(1.0, 0.0, kDeck + 0.3);   // Bottom face 0.2 m clear of the deck.
+  auto velocity_after_frame = [&](bool pressure_gradient) {
+    WorldParams p;
+    p.gravity_m_s2 = 0.0;
+    p.ground.deck_height_m = kDeck;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "plate";
+    s.dimensions = d;
+    s.mass_kg = m;
+    s.initial_position = x0;
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    Impinging flow;
+    world->Step(flow, kFrame);
+    ObjectPose pose;
+    world->Pose(h, &pose);
+    return pose.velocity;
+  };
+  const Eigen::Vector3d rel(x0.x(), 0.0, x0.z() - kDeck);
+  const Eigen::Vector3d expected = kRho * volume * k * k * rel * kFrame / m;
+  const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
+  // 1 %, as for the stagnation flow: the drag of the two runs differs only
+  // through their 2e-3 m/s velocity difference against a 2.1 m/s wind.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
+  }
+}
+
 TEST(AeroLoads, ShearFlowGivesTheAnalyticMoment) {
   auto world = MakeWorld(0.0);
   const double a = 0.5, z0 = 4.0, k = 3.0;  // Cube edge (m), centre height (m), shear (1/s).
