@@ -544,7 +544,8 @@ class Engine {
     // contribution by up to ~0.35 r_c / d of it. Below 5e-5 that matters, so
     // every segment's line is checked against the target cell (segments cut
     // at 0.25 leaf radii at 1e-5: 1.0e-5 without the check, 3.7e-6 with it;
-    // errors within the request without it from 1e-4 up), and with
+    // errors within the request without it from 5e-5 up: 2.6e-5 at 5e-5,
+    // where the check would double the near pairs), and with
     // small leaves at any request (many more far pairs: 600 random segments
     // at 1e-4 with one item per leaf, 3.6e-4 without the check, 2.1e-5 with
     // it and the orders OrderFor adds).

@@ -397,7 +397,9 @@ TEST(MultipoleTest, NonFiniteInputsAreContained) {
 // 1.5 median leaf radii (8.4 m), so many are cut, and at 0.25 (1.4 m) nearly
 // all are; the field grid near the ground,
 // the points inside cores and the wake's own nodes (targets on the lines of
-// the pieces: the self-induction case) all stay within the request.
+// the pieces: the self-induction case) all stay within the request. 5e-5
+// and 1e-5 bracket the core line check's threshold (on below 5e-5; at 1e-5
+// without it the cut wake erred 1.0e-5).
 TEST(MultipoleTest, SegmentsCutIntoPiecesMeetRequestedError) {
   const SegmentSet s = WakeLike(20);
   Eigen::Matrix3Xd t = GroundTargets(s, 30, 300);
@@ -406,7 +408,7 @@ TEST(MultipoleTest, SegmentsCutIntoPiecesMeetRequestedError) {
   t.conservativeResize(3, field + nodes);
   for (int i = 0; i < nodes; ++i) t.col(field + i) = s.a.col(i);
   const Eigen::Matrix3Xd ref = Direct(s, CoreModel::kVatistas2, t);
-  for (double radii : {0.25, 1.5}) for (double eps : {1e-3, 1e-4, 1e-5, 1e-6}) {
+  for (double radii : {0.25, 1.5}) for (double eps : {1e-3, 1e-4, 5e-5, 1e-5, 1e-6}) {
     MultipoleOptions o;
     o.relative_error = eps;
     o.auto_direct = false;
