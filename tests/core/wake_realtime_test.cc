@@ -201,13 +201,17 @@ TEST(WakeRealtimeTest, FrameStepWithRootTrailersMatchesFineStep) {
   EXPECT_NEAR(tip_b.mean, tip_a.mean, 0.02);
   // The young root vortex: released at the cut-out and carried down, it is
   // 0.10-0.20 R deep by a quarter to half a turn if it moved at v_h (v_h t
-  // / R, t = 0.058-0.116 s; measured 0.12 R mean: the inflow near the root is
-  // lower). Its mean position over that quarter turn of ages is sampled
-  // from different marker histories by the frame step (one convection step
-  // per 90 deg of release azimuth): bound the difference by a tenth of the
-  // mean depth travelled, 0.015 R (0.12 m), in depth, and by 0.015 R, one to
-  // two core radii of the young vortex, in radius. Measured: depth 0.1225
-  // vs 0.1300 R, radius 0.2134 vs 0.2097 R.
+  // / R, t = 0.058-0.116 s; measured 0.12 R mean at a mean age of 3/8 turn:
+  // the inflow near the root is lower, 0.33 R per turn). Its mean position
+  // over that quarter turn of ages is sampled from different marker
+  // histories by the frame step (one convection step per 90 deg of release
+  // azimuth): bound the difference by 0.015 R (0.12 m), an eighth of the
+  // mean depth and a fifth of the 0.08 R a marker sinks in one convection
+  // step, in depth, and by
+  // 0.015 R, one to two core radii of the young vortex, in radius.
+  // Measured (fine vs frame): depth 0.1225 vs 0.1300 R, radius 0.2134 vs
+  // 0.2097 R, a systematic difference (standard errors of the 4 s means
+  // <= 0.0006 R).
   EXPECT_NEAR(rr_b.mean, rr_a.mean, 0.015);
   EXPECT_NEAR(rz_b.mean, rz_a.mean, 0.015);
 }
