@@ -705,7 +705,11 @@ void WorldImpl::UpdateFluidForce(Object& o, double t) {
   // with the relative wind, J = du/dx by central differences over +-h (the
   // body-averaged gradient; one-sided upward where the lower probe would be
   // under the landing surface). Added mass (C_a rho V (Du/Dt - dv/dt)) is
-  // not modelled. See WorldParams::pressure_gradient_force.
+  // not modelled. With flow_every_substep the samples are dated by sub-step
+  // while a flow refreshed once per frame (the wake's) changes only between
+  // frames: its change then lands in the frame's first sub-step, h instead
+  // of dt, with the same impulse rho V du. See
+  // WorldParams::pressure_gradient_force.
   o.fluid_force.setZero();
   if (o.probe_offset < 0) return;
   if (!o.aero_ok) {

@@ -143,8 +143,9 @@ struct PhysicsEvent {
   std::string message;    // What happened and why.
 };
 
-// A saved world state (positions, velocities, rest timers, hooks, time), for
-// replay, rollback and benchmark resets. Valid for the object set it was saved with.
+// A saved world state (positions, velocities, rest timers, hooks, the last
+// air sample of each body's pressure-gradient force, time), for replay,
+// rollback and benchmark resets. Valid for the object set it was saved with.
 struct WorldSnapshot {
   double time_s = 0.0;                 // Simulated time (s).
   long long frames = 0;                // Frames stepped.
