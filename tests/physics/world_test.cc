@@ -401,6 +401,47 @@ TEST(World, SnapshotCarriesThePressureGradientState) {
   EXPECT_GT(largest, 0.05);
 }
 
+// Adding and removing another object mid-run relays out the flow batch
+// (panel points first, then every body's 7 pressure-gradient probes), which
+// moves a body's probes to other columns: its pressure-gradient state (the
+// last air sample, kept per object) and hence its motion in a gusting wind
+// must not change by a bit, the other object being far away (no contact)
+// and the test flow pointwise.
+TEST(World, AddingAndRemovingAnObjectLeavesAnotherBodysMotion) {
+  GustFlow flow(4.0, 0.5, 1.0);
+  auto run = [&](bool with_other) {
+    auto w = MakeWorld();
+    std::string err;
+    ObjectSpec s = Box("box", {0, 0, 0.5});
+    s.dimensions = {0.3, 0.6, 0.9};  // 0.2 kg of air on a 1 kg box: Du/Dt matters.
+    s.mass_kg = 1.0;
+    const ObjectHandle h = w->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    ObjectHandle other;
+    for (int f = 0; f < 30; ++f) {
+      if (with_other && f == 10) {
+        other = w->AddObject(Box("other", {20, 0, 0.5}), &err);
+        EXPECT_TRUE(other.valid()) << err;
+      }
+      if (with_other && f == 20) {
+        EXPECT_TRUE(w->RemoveObject(other));
+      }
+      flow.t = w->time_s();
+      w->Step(flow, kFrame);
+    }
+    ObjectPose p;
+    w->Pose(h, &p);
+    return std::vector<double>{p.position.x(), p.position.y(), p.position.z(),
+                               p.orientation.w(), p.orientation.x(), p.orientation.y(),
+                               p.orientation.z(), p.velocity.x(), p.velocity.y(),
+                               p.velocity.z()};
+  };
+  const std::vector<double> alone = run(false), accompanied = run(true);
+  EXPECT_EQ(std::memcmp(alone.data(), accompanied.data(), alone.size() * sizeof(double)), 0);
+  // The box did move (the comparison is not of two boxes at rest).
+  EXPECT_GT(std::abs(alone[0]), 0.01);
+}
+
 TEST(World, TwoWorldsCoexist) {
   // ODE is initialized once; worlds are independent.
   auto w1 = MakeWorld();
