@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "rw/core/aero_coefficients.h"
 #include "rw/core/flow_field.h"
@@ -280,6 +281,69 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
   const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
   // 1 %: the drag differs between the two runs only through the 5e-3 m/s
   // velocity difference against a 7.2 m/s relative wind (second order).
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
+  }
+}
+
+// A body moving through a steady non-uniform flow: Du/Dt is the air's own
+// acceleration, (u . grad) u = A A x in u = A x, whatever the body's
+// velocity v. The force differences the air along the body's path, which
+// gives du/dt|_path = A v, and adds J (u - v): both v terms must cancel. A
+// dense sphere falls through the stagnation flow for 10 frames (to 5.7 m/s,
+// so A v reaches 11 m/s^2 against |A A x| = 13 m/s^2; a sign or a missing
+// -v would show); the air is sampled every sub-step, so the backward path
+// difference lags by half a sub-step only (k g h / 2 = 0.05 m/s^2). The
+// velocity the force adds is rho V / m times A A x integrated over the path
+// (trapezoids over the frames' positions: the in-frame curvature of the
+// path errs by g dt^2 / 12 of x, 0.1 %).
+TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
+  constexpr double k = 2.0;
+  class Stagnation final : public core::FlowField {
+   public:
+    void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& x,
+                  Eigen::Ref<Eigen::Matrix3Xd> u) override {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) u.col(j) = Eigen::Vector3d(-k * x(0, j), 0, k * x(2, j));
+    }
+  };
+  const double r = 0.5, m = 1000.0;
+  const int frames = 10;
+  auto run = [&](bool pressure_gradient, std::vector<Eigen::Vector3d>* path) {
+    WorldParams p;
+    p.ground.deck_height_m = -1000.0;
+    p.flow_every_substep = true;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "ball";
+    s.shape = ShapeKind::kSphere;
+    s.dimensions = {r, 0, 0};
+    s.mass_kg = m;
+    s.initial_position = {3.0, 0.0, 2.0};
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    Stagnation flow;
+    ObjectPose pose;
+    for (int f = 0; f < frames; ++f) {
+      world->Pose(h, &pose);
+      path->push_back(pose.position);
+      world->Step(flow, kFrame);
+    }
+    world->Pose(h, &pose);
+    path->push_back(pose.position);
+    return pose.velocity;
+  };
+  std::vector<Eigen::Vector3d> path, path_off;
+  const Eigen::Vector3d got = run(true, &path) - run(false, &path_off);
+  ASSERT_LT(path.back().z(), 0.5);  // It fell 1.5 m: v and A v are large.
+  Eigen::Vector3d integral = Eigen::Vector3d::Zero();
+  for (int f = 0; f < frames; ++f) integral += 0.5 * (path[f] + path[f + 1]) * kFrame;
+  const double volume = 4.0 / 3.0 * kPi * r * r * r;
+  const Eigen::Vector3d expected = kRho * volume / m * k * k * integral;  // A A = k^2 I here.
+  // 1 %: the sub-step lag (0.05 of 13 m/s^2, 0.4 %), the path quadrature
+  // (0.1 %) and the drag of the 4e-3 m/s velocity difference (0.1 %).
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
   }
