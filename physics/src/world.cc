@@ -109,8 +109,9 @@ struct Object {
   int probe_offset = -1;
   double probe_h = 0.0;               // Probe offset h (m).
   Vector3d probe_u{0, 0, 0};          // Air velocity at the centre at the last sample (m/s).
+  Vector3d probe_x{0, 0, 0};          // Position of the centre at that sample (m).
   double probe_t = 0.0;               // Time of that sample (s).
-  bool probe_valid = false;           // probe_u / probe_t hold a sample.
+  bool probe_valid = false;           // probe_u / probe_x / probe_t hold a sample.
   Vector3d fluid_force{0, 0, 0};      // rho V Du/Dt (N, site frame), held between samples.
   double rest_timer = 0.0;
   bool at_rest = false;
@@ -700,16 +701,21 @@ void WorldImpl::UpdateFluidForce(Object& o, double t) {
   // integrates over a closed body to rho V (Du/Dt - g): its -g part is the
   // buoyancy (ApplyBuoyancy), its Du/Dt part the Froude-Krylov force of
   // an accelerating flow, which the panel loads (from the relative wind
-  // alone) leave out. Du/Dt = du/dt|_body + J (u - v): the change of the air
-  // velocity at the moving centre between samples plus the convective part
-  // with the relative wind, J = du/dx by central differences over +-h (the
-  // body-averaged gradient; one-sided upward where the lower probe would be
-  // under the landing surface). Added mass (C_a rho V (Du/Dt - dv/dt)) is
-  // not modelled. With flow_every_substep the samples are dated by sub-step
-  // while a flow refreshed once per frame (the wake's) changes only between
-  // frames: its change then lands in the frame's first sub-step, h instead
-  // of dt, with the same impulse rho V du. See
-  // WorldParams::pressure_gradient_force.
+  // alone) leave out. Du/Dt = du/dt|_path + J (u - w): the change of the
+  // air velocity at the moving centre between samples, which holds
+  // du/dt + J w with w = (x - x_prev) / dt the centre's mean velocity over
+  // that interval, plus the convective part J (u - w), J = du/dx by central
+  // differences over +-h (the body-averaged gradient; one-sided upward
+  // where the lower probe would be under the landing surface). w, not the
+  // body's velocity now (which differs from w by its acceleration times
+  // dt / 2), is what cancels: the body's motion never enters the air's
+  // acceleration, exactly so in a steady linear flow. Without a previous
+  // sample (a new or reset body, after non-finite air) Du/Dt = J u, the
+  // steady part. Added mass (C_a rho V (Du/Dt - dv/dt)) is not modelled.
+  // With flow_every_substep the samples are dated by sub-step while a flow
+  // refreshed once per frame (the wake's) changes only between frames: its
+  // change then lands in the frame's first sub-step, h instead of dt, with
+  // the same impulse rho V du. See WorldParams::pressure_gradient_force.
   o.fluid_force.setZero();
   if (o.probe_offset < 0) return;
   if (!o.aero_ok) {
@@ -728,11 +734,11 @@ void WorldImpl::UpdateFluidForce(Object& o, double t) {
   } else {
     jac.col(2) = (air_.col(c + 5) - u0) / o.probe_h;
   }
-  const Vector3d v = ToVec(dBodyGetLinearVel(o.bodies[0]));
-  Vector3d accel = jac * (u0 - v);
+  Vector3d accel = jac * u0;
   const double dt = t - o.probe_t;
-  if (o.probe_valid && dt > 0.0) accel += (u0 - o.probe_u) / dt;
+  if (o.probe_valid && dt > 0.0) accel += (u0 - o.probe_u - jac * (x0 - o.probe_x)) / dt;
   o.probe_u = u0;
+  o.probe_x = x0;
   o.probe_t = t;
   o.probe_valid = true;
   o.fluid_force = rho_ * o.volume * accel;
@@ -1049,7 +1055,8 @@ void WorldImpl::Save(WorldSnapshot* s) const {
     s->data.insert(s->data.end(), {o.rest_timer, o.at_rest ? 1.0 : 0.0,
                                    static_cast<double>(o.consecutive_resets),
                                    o.probe_valid ? 1.0 : 0.0, o.probe_t, o.probe_u.x(),
-                                   o.probe_u.y(), o.probe_u.z()});
+                                   o.probe_u.y(), o.probe_u.z(), o.probe_x.x(),
+                                   o.probe_x.y(), o.probe_x.z()});
   }
 }
 
@@ -1088,7 +1095,8 @@ bool WorldImpl::Restore(const WorldSnapshot& s, std::string* error) {
     o.probe_valid = d[k + 3] != 0.0;
     o.probe_t = d[k + 4];
     o.probe_u = Vector3d(d[k + 5], d[k + 6], d[k + 7]);
-    k += 8;
+    o.probe_x = Vector3d(d[k + 8], d[k + 9], d[k + 10]);
+    k += 11;
   }
   time_s_ = s.time_s;
   frames_ = s.frames;

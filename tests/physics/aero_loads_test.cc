@@ -289,14 +289,19 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
 // A body moving through a steady non-uniform flow: Du/Dt is the air's own
 // acceleration, (u . grad) u = A A x in u = A x, whatever the body's
 // velocity v. The force differences the air along the body's path, which
-// gives du/dt|_path = A v, and adds J (u - v): both v terms must cancel. A
-// dense sphere falls through the stagnation flow for 10 frames (to 5.7 m/s,
-// so A v reaches 11 m/s^2 against |A A x| = 13 m/s^2; a sign or a missing
-// -v would show); the air is sampled every sub-step, so the backward path
-// difference lags by half a sub-step only (k g h / 2 = 0.05 m/s^2). The
-// velocity the force adds is rho V / m times A A x integrated over the path
-// (trapezoids over the frames' positions: the in-frame curvature of the
-// path errs by g dt^2 / 12 of x, 0.1 %).
+// gives du/dt|_path = A w (w the mean velocity since the last sample), and
+// adds J (u - w): both w terms must cancel. A dense sphere falls through
+// the stagnation flow for 10 frames (to 5.7 m/s, so A v reaches 11 m/s^2
+// against |A A x| = 13 m/s^2; a sign or a missing velocity term would
+// show, and so would the body's velocity at the sample in place of w,
+// which differs from it by g dt / 2: k g dt / 2 = 0.57 m/s^2 per frame).
+// The velocity the force adds is rho V / m times A A x integrated over the
+// path: with the air sampled every sub-step, trapezoids over the frames'
+// positions (the force is held over each sub-step from its start, v h / 2
+// back along the path: 0.7 % in z, 0.4 % in all; the in-frame curvature of
+// the path errs by g dt^2 / 12 of x, 0.2 % in z); sampled once per frame,
+// held over the frame, at the frame's starting position (no quadrature
+// error: measured 0.2 %).
 TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
   constexpr double k = 2.0;
   class Stagnation final : public core::FlowField {
@@ -308,10 +313,10 @@ TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
   };
   const double r = 0.5, m = 1000.0;
   const int frames = 10;
-  auto run = [&](bool pressure_gradient, std::vector<Eigen::Vector3d>* path) {
+  auto run = [&](bool pressure_gradient, bool every_substep, std::vector<Eigen::Vector3d>* path) {
     WorldParams p;
     p.ground.deck_height_m = -1000.0;
-    p.flow_every_substep = true;
+    p.flow_every_substep = every_substep;
     p.pressure_gradient_force = pressure_gradient;
     std::string err;
     auto world = World::Create(p, &err);
@@ -335,17 +340,23 @@ TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
     path->push_back(pose.position);
     return pose.velocity;
   };
-  std::vector<Eigen::Vector3d> path, path_off;
-  const Eigen::Vector3d got = run(true, &path) - run(false, &path_off);
-  ASSERT_LT(path.back().z(), 0.5);  // It fell 1.5 m: v and A v are large.
-  Eigen::Vector3d integral = Eigen::Vector3d::Zero();
-  for (int f = 0; f < frames; ++f) integral += 0.5 * (path[f] + path[f + 1]) * kFrame;
   const double volume = 4.0 / 3.0 * kPi * r * r * r;
-  const Eigen::Vector3d expected = kRho * volume / m * k * k * integral;  // A A = k^2 I here.
-  // 1 %: the sub-step lag (0.05 of 13 m/s^2, 0.4 %), the path quadrature
-  // (0.1 %) and the drag of the 4e-3 m/s velocity difference (0.1 %).
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
+  for (bool every_substep : {true, false}) {
+    std::vector<Eigen::Vector3d> path, path_off;
+    const Eigen::Vector3d got = run(true, every_substep, &path) - run(false, every_substep, &path_off);
+    ASSERT_LT(path.back().z(), 0.5);  // It fell 1.5 m: v and A v are large.
+    Eigen::Vector3d integral = Eigen::Vector3d::Zero();
+    for (int f = 0; f < frames; ++f) {
+      integral += (every_substep ? 0.5 * (path[f] + path[f + 1]) : path[f]) * kFrame;
+    }
+    const Eigen::Vector3d expected = kRho * volume / m * k * k * integral;  // A A = k^2 I here.
+    // 1 % of the whole, above the quadrature errors above and the drag of
+    // the 4e-3 m/s velocity difference (0.1 %); the body's velocity at the
+    // sample in place of w errs 3.5 % in all once per frame (8 % in z).
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm())
+          << "component " << i << (every_substep ? ", every sub-step" : ", once per frame");
+    }
   }
 }
 

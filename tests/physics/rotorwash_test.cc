@@ -182,7 +182,7 @@ TEST(Rotorwash, Figure10BoxesInTheUh60aOutwash) {
   //   on: +4.8 N up at first (the outwash's curvature over the box; 7.8 N
   //   would lift it) and 5-8 N against the outwash's deceleration, falling
   //   as the box moves out; it raises this box's largest clearance from 0.7
-  //   (force off) to 2.1 cm. With the flow sampled 5 times per blade passage
+  //   (force off) to 2.3 cm. With the flow sampled 5 times per blade passage
   //   instead of once (a scratch run; sampling at the blade-passage rate
   //   sees the periodic tip vortex passages at one phase only): 1.3 cm, 3
   //   small bounces. Spots 6-10 m: < 0.3 cm.
