@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "rw/core/aero_coefficients.h"
 #include "rw/core/flow_field.h"
@@ -280,6 +281,135 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
   const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
   // 1 %: the drag differs between the two runs only through the 5e-3 m/s
   // velocity difference against a 7.2 m/s relative wind (second order).
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
+  }
+}
+
+// A body moving through a steady non-uniform flow: Du/Dt is the air's own
+// acceleration, (u . grad) u = A A x in u = A x, whatever the body's
+// velocity v. The force differences the air along the body's path, which
+// gives du/dt|_path = A w (w the mean velocity since the last sample), and
+// adds J (u - w): both w terms must cancel. A dense sphere falls through
+// the stagnation flow for 10 frames (to 5.7 m/s, so A v reaches 11 m/s^2
+// against |A A x| = 13 m/s^2; a sign or a missing velocity term would
+// show, and so would the body's velocity at the sample in place of w,
+// which differs from it by g dt / 2: k g dt / 2 = 0.57 m/s^2 per frame).
+// The velocity the force adds is rho V / m times A A x integrated over the
+// path: with the air sampled every sub-step, trapezoids over the frames'
+// positions (the force is held over each sub-step from its start, v h / 2
+// back along the path: 0.7 % in z, 0.4 % in all; the in-frame curvature of
+// the path errs by g dt^2 / 12 of x, 0.2 % in z); sampled once per frame,
+// held over the frame, at the frame's starting position (no quadrature
+// error: measured 0.2 %).
+TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
+  constexpr double k = 2.0;
+  class Stagnation final : public core::FlowField {
+   public:
+    void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& x,
+                  Eigen::Ref<Eigen::Matrix3Xd> u) override {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) u.col(j) = Eigen::Vector3d(-k * x(0, j), 0, k * x(2, j));
+    }
+  };
+  const double r = 0.5, m = 1000.0;
+  const int frames = 10;
+  auto run = [&](bool pressure_gradient, bool every_substep, std::vector<Eigen::Vector3d>* path) {
+    WorldParams p;
+    p.ground.deck_height_m = -1000.0;
+    p.flow_every_substep = every_substep;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "ball";
+    s.shape = ShapeKind::kSphere;
+    s.dimensions = {r, 0, 0};
+    s.mass_kg = m;
+    s.initial_position = {3.0, 0.0, 2.0};
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    Stagnation flow;
+    ObjectPose pose;
+    for (int f = 0; f < frames; ++f) {
+      world->Pose(h, &pose);
+      path->push_back(pose.position);
+      world->Step(flow, kFrame);
+    }
+    world->Pose(h, &pose);
+    path->push_back(pose.position);
+    return pose.velocity;
+  };
+  const double volume = 4.0 / 3.0 * kPi * r * r * r;
+  for (bool every_substep : {true, false}) {
+    std::vector<Eigen::Vector3d> path, path_off;
+    const Eigen::Vector3d got = run(true, every_substep, &path) - run(false, every_substep, &path_off);
+    ASSERT_LT(path.back().z(), 0.5);  // It fell 1.5 m: v and A v are large.
+    Eigen::Vector3d integral = Eigen::Vector3d::Zero();
+    for (int f = 0; f < frames; ++f) {
+      integral += (every_substep ? 0.5 * (path[f] + path[f + 1]) : path[f]) * kFrame;
+    }
+    const Eigen::Vector3d expected = kRho * volume / m * k * k * integral;  // A A = k^2 I here.
+    // 1 % of the whole, above the quadrature errors above and the drag of
+    // the 4e-3 m/s velocity difference (0.1 %); the body's velocity at the
+    // sample in place of w errs 3.5 % in all once per frame (8 % in z).
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm())
+          << "component " << i << (every_substep ? ", every sub-step" : ", once per frame");
+    }
+  }
+}
+
+// Near the landing surface the lower probe is under it, where a flow model
+// owes no physical air (an image system, or nothing): the vertical
+// derivative is then taken one-sided upward. A flow impinging on a deck at
+// height zd, u = (k x, 0, -k (z - zd)) above it and zero below, accelerates
+// the air at Du/Dt = k^2 (x, 0, z - zd); a flat heavy box hovering (no
+// gravity) with its lower probe under the deck must take rho V Du/Dt, which
+// the one-sided difference gives exactly in this linear flow (a central
+// difference across the deck would take u = 0 there: 18 % short in z and
+// -3.9 m/s^2 instead of 4 in x).
+TEST(AeroLoads, PressureGradientNextToTheDeckIsDifferencedUpward) {
+  constexpr double kDeck = 1.0, k = 2.0;
+  class Impinging final : public core::FlowField {
+   public:
+    void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& x,
+                  Eigen::Ref<Eigen::Matrix3Xd> u) override {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) {
+        const double z = x(2, j) - kDeck;
+        u.col(j) = z >= 0.0 ? Eigen::Vector3d(k * x(0, j), 0, -k * z) : Eigen::Vector3d::Zero();
+      }
+    }
+  };
+  const Eigen::Vector3d d(2.0, 2.0, 0.2);
+  const double m = 100.0, volume = d.prod();  // h = cbrt(0.8) / 2 = 0.46 m > 0.3 m.
+  const Eigen::Vector3d x0(1.0, 0.0, kDeck + 0.3);   // Bottom face 0.2 m clear of the deck.
+  auto velocity_after_frame = [&](bool pressure_gradient) {
+    WorldParams p;
+    p.gravity_m_s2 = 0.0;
+    p.ground.deck_height_m = kDeck;
+    p.pressure_gradient_force = pressure_gradient;
+    std::string err;
+    auto world = World::Create(p, &err);
+    EXPECT_NE(world, nullptr) << err;
+    ObjectSpec s;
+    s.object_id = "plate";
+    s.dimensions = d;
+    s.mass_kg = m;
+    s.initial_position = x0;
+    const ObjectHandle h = world->AddObject(s, &err);
+    EXPECT_TRUE(h.valid()) << err;
+    Impinging flow;
+    world->Step(flow, kFrame);
+    ObjectPose pose;
+    world->Pose(h, &pose);
+    return pose.velocity;
+  };
+  const Eigen::Vector3d rel(x0.x(), 0.0, x0.z() - kDeck);
+  const Eigen::Vector3d expected = kRho * volume * k * k * rel * kFrame / m;
+  const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
+  // 1 %, as for the stagnation flow: the drag of the two runs differs only
+  // through their 2e-3 m/s velocity difference against a 2.1 m/s wind.
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(got[i], expected[i], 0.01 * expected.norm()) << "component " << i;
   }
