@@ -217,8 +217,8 @@ TEST(WakeRealtimeTest, FrameStepWithRootTrailersMatchesFineStep) {
   // mean depth and a fifth of the 0.08 R a marker sinks in one convection
   // step, in depth, and by
   // 0.015 R, one to two core radii of the young vortex, in radius.
-  // Measured (fine vs frame): depth 0.1225 vs 0.1300 R, radius 0.2134 vs
-  // 0.2097 R, a systematic difference (standard errors of the 4 s means
+  // Measured (fine vs frame, 36 deg piece cut): depth 0.1223 vs 0.1314 R,
+  // radius 0.2136 vs 0.2088 R, a systematic difference (standard errors of the 4 s means
   // <= 0.0006 R).
   EXPECT_NEAR(rr_b.mean, rr_a.mean, 0.015);
   EXPECT_NEAR(rz_b.mean, rz_a.mean, 0.015);
