@@ -22,6 +22,7 @@ max_contacts_per_pair: 8         # Contact points per colliding geom pair, 1..32
 flow_every_substep: false        # Sample the flow every sub-step instead of once per frame.
 ground_shield_gap_m: 0.05        # Gap (m) below which a face resting on the surface is shielded, > 0.
 pressure_gradient_force: true    # Froude-Krylov force rho V Du/Dt of the accelerating air on rigid bodies.
+added_mass_coefficient: 0.5      # Added mass C_a rho V of rigid bodies, 0..5 (0.5: a sphere's exact value).
 rest_speed_m_s: 0.05             # Speed below which a body may be at rest (m/s), > 0.
 rest_angular_speed_rad_s: 0.1    # Angular speed below which a body may be at rest (rad/s), > 0.
 rest_time_s: 0.5                 # Time below both before at_rest is reported (s), >= 0.

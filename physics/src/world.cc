@@ -197,6 +197,7 @@ class WorldImpl {
   void SetHook(std::string_view id, const Vector3d& p, const Vector3d& v);
   void Save(WorldSnapshot* s) const;
   bool Restore(const WorldSnapshot& s, std::string* error);
+  void SetAirDensity(double rho);
   bool Pose(const Object& o, ObjectPose* pose) const;
   void CableNodes(const Object& o, Eigen::Matrix3Xd* nodes) const;
 
@@ -381,6 +382,9 @@ void WorldImpl::BuildRigid(Object& o) {
     case ShapeKind::kCable:
       return;  // Not a rigid body.
   }
+  // Added mass: translational inertia only (the inertia tensor stays the
+  // body's own); its weight is cancelled in ApplyBuoyancy.
+  m.mass += params_.added_mass_coefficient * rho_ * ShapeVolume(s);
   dBodySetMass(b, &m);
   dGeomSetBody(g, b);
   dBodySetPosition(b, s.initial_position.x(), s.initial_position.y(), s.initial_position.z());
@@ -768,9 +772,27 @@ void WorldImpl::ApplyBuoyancy(Object& o) {
   // closed surface to rho g V upward at the centre of volume (Archimedes),
   // which is the centre of mass of these uniform bodies. Rigid bodies only:
   // a cable's displaced air is < 1e-3 of its mass (steel).
+  // The added mass C_a rho V (see WorldParams::added_mass_coefficient) is
+  // part of the body's ODE mass, so gravity pulls it too: that pull is
+  // cancelled here, and the air's acceleration drives it with the
+  // pressure-gradient force: (1 + C_a) rho V Du/Dt in all.
   if (o.volume <= 0.0) return;
-  dBodyAddForce(o.bodies[0], o.fluid_force.x(), o.fluid_force.y(),
-                o.fluid_force.z() + rho_ * params_.gravity_m_s2 * o.volume);
+  const double ca = params_.added_mass_coefficient;
+  const Vector3d f = (1.0 + ca) * o.fluid_force +
+                     Vector3d(0.0, 0.0, (1.0 + ca) * rho_ * params_.gravity_m_s2 * o.volume);
+  dBodyAddForce(o.bodies[0], f.x(), f.y(), f.z());
+}
+
+void WorldImpl::SetAirDensity(double rho) {
+  // The added mass scales with the density: reset every rigid body's mass.
+  for (Object& o : objects_) {
+    if (!o.live || o.volume <= 0.0) continue;
+    dMass m;
+    dBodyGetMass(o.bodies[0], &m);
+    m.mass = o.spec.mass_kg + params_.added_mass_coefficient * rho * o.volume;
+    dBodySetMass(o.bodies[0], &m);
+  }
+  rho_ = rho;
 }
 
 void WorldImpl::ApplyAero(Object& o) {
@@ -1136,6 +1158,10 @@ bool ValidateWorldParams(const WorldParams& p, std::string* error) {
     return fail("max_contacts_per_pair", "must be in 1..32");
   }
   if (!positive(p.ground_shield_gap_m, "ground_shield_gap_m")) return false;
+  if (!std::isfinite(p.added_mass_coefficient) || p.added_mass_coefficient < 0.0 ||
+      p.added_mass_coefficient > 5.0) {
+    return fail("added_mass_coefficient", "must be in [0, 5]");
+  }
   if (!positive(p.rest_speed_m_s, "rest_speed_m_s")) return false;
   if (!positive(p.rest_angular_speed_rad_s, "rest_angular_speed_rad_s")) return false;
   if (!non_negative(p.rest_time_s, "rest_time_s")) return false;
@@ -1206,7 +1232,7 @@ void World::SetHook(std::string_view aircraft_id, const Eigen::Vector3d& positio
 }
 void World::set_air_density(double rho_kg_m3) {
   assert(std::isfinite(rho_kg_m3) && rho_kg_m3 > 0.0);
-  impl_->rho_ = rho_kg_m3;
+  impl_->SetAirDensity(rho_kg_m3);
 }
 void World::Step(core::FlowField& flow, double dt_frame) { impl_->Step(flow, dt_frame); }
 void World::DrainEvents(std::vector<PhysicsEvent>* out) {

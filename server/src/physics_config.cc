@@ -40,6 +40,7 @@ const std::vector<Key<WorldParams>>& WorldKeys() {
       {"flow_every_substep", &WorldParams::flow_every_substep},
       {"ground_shield_gap_m", &WorldParams::ground_shield_gap_m},
       {"pressure_gradient_force", &WorldParams::pressure_gradient_force},
+      {"added_mass_coefficient", &WorldParams::added_mass_coefficient},
       {"rest_speed_m_s", &WorldParams::rest_speed_m_s},
       {"rest_angular_speed_rad_s", &WorldParams::rest_angular_speed_rad_s},
       {"rest_time_s", &WorldParams::rest_time_s},

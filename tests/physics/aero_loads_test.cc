@@ -18,6 +18,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kFrame = 1.0 / 17.19;  // UH-60A blade passage (s).
 constexpr double kRho = 1.225;
+// Added mass coefficient of the world's rigid bodies (the default): a body
+// of volume V accelerates as if it had m + kCa rho V of inertia.
+const double kCa = WorldParams{}.added_mass_coefficient;
 
 std::unique_ptr<World> MakeWorld(double gravity) {
   WorldParams p;
@@ -62,13 +65,14 @@ TEST(AeroLoads, SphereApproachesTheWindWithItsDragTimeConstant) {
   // boundary (about +14 %) and skin friction.
   EXPECT_GT(cda / (kPi * r * r), 1.0);
   EXPECT_LT(cda / (kPi * r * r), 1.2);
-  // Quadratic drag m dv/dt = 0.5 rho CdA (U - v)^2: the slip decays as
-  // (U - v) / U = 1 / (1 + t / tau), tau = 2 m / (rho CdA U).
+  // Quadratic drag (m + m_a) dv/dt = 0.5 rho CdA (U - v)^2 (m_a = C_a rho
+  // V, the added mass): the slip decays as (U - v) / U = 1 / (1 + t / tau),
+  // tau = 2 (m + m_a) / (rho CdA U).
   ObjectSpec s;
   s.object_id = "sphere";
   s.shape = ShapeKind::kSphere;
   s.dimensions = {r, 0, 0};
-  s.mass_kg = tau * kRho * cda * u / 2.0;
+  s.mass_kg = tau * kRho * cda * u / 2.0 - kCa * kRho * 4.0 / 3.0 * kPi * r * r * r;
   s.initial_position = {0, 0, 10};
   std::string err;
   ObjectHandle h = world->AddObject(s, &err);
@@ -103,6 +107,9 @@ TEST(AeroLoads, FallingBoxReachesTerminalVelocity) {
   // gravity to g' = g (1 - rho a^3 / m).
   const double g = 9.80665 * (1.0 - kRho * a * a * a / m);
   const double vt = std::sqrt(2.0 * m * g / (kRho * cda));
+  // The added mass slows the approach, not the terminal velocity: the
+  // initial acceleration is m g' / (m + C_a rho V).
+  const double g_start = m * g / (m + kCa * kRho * a * a * a);
   ObjectSpec s;
   s.object_id = "box";
   s.shape = ShapeKind::kBox;
@@ -114,12 +121,12 @@ TEST(AeroLoads, FallingBoxReachesTerminalVelocity) {
   ASSERT_TRUE(h.valid()) << err;
   core::UniformFlow still({0, 0, 0});
   ObjectPose pose;
-  // Quadratic drag from rest: v(t) = Vt tanh(g t / Vt).
+  // Quadratic drag from rest: v(t) = Vt tanh(g_start t / Vt).
   for (double t_check : {vt / g, 5.0 * vt / g}) {
     while (world->time_s() + 0.5 * kFrame < t_check) world->Step(still, kFrame);
     ASSERT_TRUE(world->Pose(h, &pose));
     const double t = world->time_s();
-    const double expected = vt * std::tanh(g * t / vt);
+    const double expected = vt * std::tanh(g_start * t / vt);
     // 1.5 %: explicit drag over 4.8 ms sub-steps errs by O(h g / Vt) = 0.3 %;
     // the face coefficients are exact for a flat face.
     EXPECT_NEAR(-pose.velocity.z(), expected, 0.015 * expected) << "t = " << t;
@@ -132,7 +139,9 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   // Still air, far from the ground: a body's only loads are its weight and
   // the buoyancy rho g V (the hydrostatic pressure that the panel loads,
   // referred to one static pressure, leave out). A box of mass rho V floats;
-  // one of 2 rho V starts to fall at g / 2: after one frame it moves at
+  // one of 2 rho V starts to fall at (m - rho V) g / (m + C_a rho V) =
+  // g / (2 + C_a) (the added mass has inertia, no weight; g / 2 without
+  // it): after one frame it moves at
   // 0.29 m/s, where its drag (q C_D A = 0.025 N) is 1.7 % of the net
   // 1.5 N, growing from 0, so the velocity is < 1 % low; tolerance 3 %. A
   // sphere of 2 rho V likewise (drag 1 % of the net force at the end).
@@ -179,10 +188,11 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   core::UniformFlow still({0, 0, 0});
   world->Step(still, kFrame);
   ObjectPose p;
+  const double a_fall = g / (2.0 + kCa);
   world->Pose(hs, &p);
-  EXPECT_NEAR(p.velocity.z(), -0.5 * g * kFrame, 0.03 * 0.5 * g * kFrame);
+  EXPECT_NEAR(p.velocity.z(), -a_fall * kFrame, 0.03 * a_fall * kFrame);
   world->Pose(hb, &p);
-  EXPECT_NEAR(p.velocity.z(), -0.5 * g * kFrame, 0.03 * 0.5 * g * kFrame);
+  EXPECT_NEAR(p.velocity.z(), -a_fall * kFrame, 0.03 * a_fall * kFrame);
   // Neutrally buoyant: no net force at all, so it stays exactly at rest
   // (round-off of g - g only).
   for (int f = 0; f < 17; ++f) world->Step(still, kFrame);
@@ -277,7 +287,10 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
     return pose.velocity;
   };
   const double volume = 4.0 / 3.0 * kPi * r * r * r;
-  const Eigen::Vector3d expected = kRho * volume * k * k * x0 * kFrame / m;
+  // (1 + C_a) rho V A A x: the added mass's share of the air's acceleration
+  // too, over the inertia m + C_a rho V.
+  const Eigen::Vector3d expected =
+      (1.0 + kCa) * kRho * volume * k * k * x0 * kFrame / (m + kCa * kRho * volume);
   const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
   // 1 %: the drag differs between the two runs only through the 5e-3 m/s
   // velocity difference against a 7.2 m/s relative wind (second order).
@@ -349,7 +362,8 @@ TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
     for (int f = 0; f < frames; ++f) {
       integral += (every_substep ? 0.5 * (path[f] + path[f + 1]) : path[f]) * kFrame;
     }
-    const Eigen::Vector3d expected = kRho * volume / m * k * k * integral;  // A A = k^2 I here.
+    const Eigen::Vector3d expected = (1.0 + kCa) * kRho * volume / (m + kCa * kRho * volume) * k *
+                                     k * integral;  // A A = k^2 I here.
     // 1 % of the whole, above the quadrature errors above and the drag of
     // the 4e-3 m/s velocity difference (0.1 %); the body's velocity at the
     // sample in place of w errs 3.5 % in all once per frame (8 % in z).
@@ -406,7 +420,8 @@ TEST(AeroLoads, PressureGradientNextToTheDeckIsDifferencedUpward) {
     return pose.velocity;
   };
   const Eigen::Vector3d rel(x0.x(), 0.0, x0.z() - kDeck);
-  const Eigen::Vector3d expected = kRho * volume * k * k * rel * kFrame / m;
+  const Eigen::Vector3d expected =
+      (1.0 + kCa) * kRho * volume * k * k * rel * kFrame / (m + kCa * kRho * volume);
   const Eigen::Vector3d got = velocity_after_frame(true) - velocity_after_frame(false);
   // 1 %, as for the stagnation flow: the drag of the two runs differs only
   // through their 2e-3 m/s velocity difference against a 2.1 m/s wind.

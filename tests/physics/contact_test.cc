@@ -20,10 +20,12 @@ constexpr double kFrame = 1.0 / 17.19;  // UH-60A blade passage (s).
 constexpr double kRho = 1.225;
 constexpr double kG = 9.80665;
 
-std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_gradient = true) {
+std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_gradient = true,
+                                 double added_mass = WorldParams{}.added_mass_coefficient) {
   WorldParams p;
   p.ground = ground;
   p.pressure_gradient_force = pressure_gradient;
+  p.added_mass_coefficient = added_mass;
   std::string err;
   auto w = World::Create(p, &err);
   EXPECT_NE(w, nullptr) << err;
@@ -107,7 +109,10 @@ TEST(Contact, BoxSlidesOnlyWhenDragExceedsFriction) {
 // at h/2; two side faces cd0 w h at h/2; top face cd0 w d at h; the bottom
 // face is shielded by the ground; the side faces' suction cancels.
 double TipAt(double wind_factor, double seconds) {
-  auto world = MakeWorld();
+  // A steady-wind threshold: the one-frame wind step's pressure-gradient
+  // impulse (1 + C_a) rho V U, which alone rocks the box over from 0.95 of
+  // the threshold, is off as in SlideAt.
+  auto world = MakeWorld({}, false);
   const double w = 0.3, d = 0.3, h = 1.2, m = 20.0;
   ObjectSpec s;
   s.object_id = "tall";
@@ -360,9 +365,12 @@ TEST(Contact, BoxesStackAndCollide) {
 TEST(Contact, RestitutionSetsTheReboundHeight) {
   // A sphere dropped from rest hits the ground at sqrt(2 g h) and leaves at
   // e times that (ODE's bounce acts on the normal contact velocity), so it
-  // rises to e^2 h. Aerodynamics off (k1 = k2 = cd0 = 0) to isolate contact.
+  // rises to e^2 h. Aerodynamics off (k1 = k2 = cd0 = 0) and no added mass
+  // to isolate contact. (The rebound depends on where in a sub-step the
+  // impact falls: an added mass of 0.26 % of the ball's, which delays the
+  // impact by 0.6 ms, gave 0.073 m instead of 0.091 m at e = 0.3.)
   for (double e : {0.3, 0.7}) {
-    auto world = MakeWorld();
+    auto world = MakeWorld({}, true, 0.0);
     ObjectSpec s;
     s.object_id = "ball";
     s.shape = ShapeKind::kSphere;

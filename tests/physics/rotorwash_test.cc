@@ -198,13 +198,17 @@ TEST(Rotorwash, Figure10BoxesInTheUh60aOutwash) {
   //   WorldParams::pressure_gradient_force, 0.2 kg of displaced air here) is
   //   on: +4.8 N up at first (the outwash's curvature over the box; 7.8 N
   //   would lift it) and 5-8 N against the outwash's deceleration, falling
-  //   as the box moves out; it raises this box's largest clearance from 0.7
-  //   (force off) to 2.3 cm. With the flow sampled 5 times per blade passage
-  //   instead of once (a scratch run; sampling at the blade-passage rate
-  //   sees the periodic tip vortex passages at one phase only): 1.3 cm, 3
-  //   small bounces. Spots 6-10 m: < 0.3 cm.
+  //   as the box moves out; with the added mass (C_a rho V = 0.1 kg, which
+  //   takes its share of that forcing) it raises this box's largest
+  //   clearance from 0.7 cm (both off) to 3.2 cm. With the flow sampled 5
+  //   times per blade passage instead of once (a scratch run; sampling at
+  //   the blade-passage rate sees the periodic tip vortex passages at one
+  //   phase only): 1.3 cm, 3 small bounces. Spots 6-10 m: < 0.3 cm.
+  // Not thrown: its lowest corner stays below the 5 cm shielding gap, and
+  // its centre below the 2.4 cm that tipping over an edge lifts it plus that
+  // gap (measured 3.2 cm and 4.6 cm).
   EXPECT_LT(o[0].max_clearance, 0.05);
-  EXPECT_LT(o[0].max_rise, 0.05);
+  EXPECT_LT(o[0].max_rise, 0.074);
   // The 60 kg box tips over (the aerodynamic moment about its leeward edge
   // beats m g w / 2 = 90 N m) and comes to rest lying near its spot: lying
   // down, its restoring moment is three times larger and friction holds it.
@@ -231,15 +235,19 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
   // bounces differ from box to box, so the assertions count boxes, and only
   // while a box is 2 m inside the wake's 26 m reach along the ground (beyond
   // it the truncated wake's free ends are not a model of the outwash).
-  // Measured here: highest lowest corner 0.84 / 1.08 / 0.08 / 4.85 / 0.32 /
-  // 0.27 / 1.12 / 0.05 m, flights 1 / 1 / 2 / 1 / 1 / 3 / 1 / 2 (6 thrown, 3
-  // bounce; the counts are separate: box 5 does both). The count moves with the wake's set-up: a wake grown to 33 m
-  // (6 s) gave 8 thrown and 3 bouncing, one grown to 40 m (4 s) 4 and 4.
-  // The thresholds sit below all three. Without the pressure-gradient force
-  // (WorldParams::pressure_gradient_force off): 3 thrown, 1 bounces - this
-  // test fails. Heavier boxes are thrown less: 0.3
-  // kg 3-4 of 8, the 1 kg (cardboard) box of the test above hops 2 cm: the
-  // outcome turns on the box's weight against its roof suction.
+  // Measured here: highest lowest corner 5.17 / 4.10 / 0.08 / 5.20 / 1.50 /
+  // 0.32 / 1.33 / 0.05 m, flights 1 / 1 / 2 / 1 / 1 / 2 / 1 / 1 (6 thrown, 2
+  // bounce; the counts are separate: box 5 does both). Thrown boxes fly
+  // metres high, carried by the wake like the near-neutrally buoyant bodies
+  // they are, and many land beyond the modelled region, where their bounces
+  // are not counted. The count moves with the wake's set-up: a wake grown
+  // to 33 m (6 s) gave 8 thrown and 2 bouncing, one grown to 40 m (4 s) 5
+  // and 5. The thresholds sit below all three. Without the pressure-gradient
+  // force and the added mass (WorldParams::pressure_gradient_force off,
+  // added_mass_coefficient 0): 3 thrown, 1 bounces (fails). Heavier boxes are
+  // thrown less: 0.3 kg 6 of 8 and 1 bounce; the 1 kg (cardboard) box of
+  // the test above hops 3 cm: the outcome turns on the box's weight
+  // against its roof suction.
   const std::vector<Outcome> o = RunFigure10(std::vector<double>(8, 0.25), 10.0, 12.0, 26.0);
   ASSERT_EQ(o.size(), 8u);
   int thrown = 0, bounced = 0;
@@ -258,9 +266,10 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
     // Every one of them leaves its spot: the wash carries it outward.
     EXPECT_GT(o[i].displacement, 5.0) << "box " << i;
   }
-  // Thrown: 4-8 of 8 in the three set-ups; bounced: 3-4 of 8.
-  EXPECT_GE(thrown, 3);
-  EXPECT_GE(bounced, 2);
+  // Thrown: 5-8 of 8 in the three set-ups; bounced: 2-5 of 8.
+  // Without the pressure-gradient force and the added mass: 3 thrown.
+  EXPECT_GE(thrown, 4);
+  EXPECT_GE(bounced, 1);
 }
 
 // Slung cables in the wash (Figure 14): rotorwash_cable_test.cc.

@@ -190,10 +190,13 @@ TEST(World, NonFiniteAirIsReportedAndIgnored) {
   ObjectPose p;
   world->Pose(h, &p);
   // No aerodynamic load: it fell under gravity less its buoyancy (which
-  // needs no flow sample), v = -g (1 - rho V / m) t (semi-implicit Euler is
-  // exact for constant acceleration velocities).
+  // needs no flow sample) with the added mass's inertia, v = -g (m - rho V)
+  // / (m + C_a rho V) t (semi-implicit Euler is exact for constant
+  // acceleration velocities).
   const double volume = 4.0 / 3.0 * std::numbers::pi * 0.2 * 0.2 * 0.2;
-  const double g_net = 9.80665 * (1.0 - 1.225 * volume / s.mass_kg);
+  const double ca = WorldParams{}.added_mass_coefficient;
+  const double g_net =
+      9.80665 * (s.mass_kg - 1.225 * volume) / (s.mass_kg + ca * 1.225 * volume);
   EXPECT_NEAR(p.velocity.z(), -g_net * world->time_s(), 1e-9);
 }
 

@@ -45,6 +45,7 @@ TEST(PhysicsConfig, ShippedFileEqualsTheWorldParamsDefaults) {
   p.flow_every_substep = true;
   p.ground_shield_gap_m = 0.5;
   p.pressure_gradient_force = false;
+  p.added_mass_coefficient = 3.0;
   p.rest_speed_m_s = 5.0;
   p.rest_angular_speed_rad_s = 5.0;
   p.rest_time_s = 5.0;
@@ -77,6 +78,7 @@ TEST(PhysicsConfig, ShippedFileEqualsTheWorldParamsDefaults) {
   EXPECT_EQ(p.flow_every_substep, d.flow_every_substep);
   EXPECT_EQ(p.ground_shield_gap_m, d.ground_shield_gap_m);
   EXPECT_EQ(p.pressure_gradient_force, d.pressure_gradient_force);
+  EXPECT_EQ(p.added_mass_coefficient, d.added_mass_coefficient);
   EXPECT_EQ(p.rest_speed_m_s, d.rest_speed_m_s);
   EXPECT_EQ(p.rest_angular_speed_rad_s, d.rest_angular_speed_rad_s);
   EXPECT_EQ(p.rest_time_s, d.rest_time_s);

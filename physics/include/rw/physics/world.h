@@ -104,6 +104,16 @@ struct WorldParams {
   // batches. It matters for light bulky objects (a 1 kg, 1 x 2 x 3 ft box
   // displaces 0.2 kg of air) and not for dense ones; cables take none.
   bool pressure_gradient_force = true;
+  // Added mass coefficient C_a of rigid bodies (Maxey & Riley 1983): a body
+  // accelerating relative to the air drags C_a rho V of it along, so its
+  // translational inertia is m + C_a rho V (the added mass has no weight),
+  // and the air's own acceleration pushes it by C_a rho V Du/Dt on top of
+  // the pressure-gradient force (that part needs pressure_gradient_force).
+  // 0.5 is a sphere's exact potential-flow value; boxes and cylinders have
+  // 0.5-1 depending on direction and ground proximity, and no rotational
+  // added inertia is modelled: an approximation that matters for light
+  // bulky objects only (0.1 kg on a 0.25 kg, 1 x 2 x 3 ft box). 0 disables.
+  double added_mass_coefficient = 0.5;
   double rest_speed_m_s = 0.05;      // Speed (m/s) below which a body may be at rest.
   double rest_angular_speed_rad_s = 0.1;  // Angular speed (rad/s) below which a body may be at rest.
   double rest_time_s = 0.5;          // Time (s) below both thresholds before at_rest is reported.
