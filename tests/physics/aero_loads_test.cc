@@ -205,6 +205,27 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   }
 }
 
+// The velocity (m/s) a body of spec s has after one frame from rest in flow,
+// without gravity, over a landing surface at deck_height (m), with or
+// without the pressure-gradient force (the difference of two such runs is
+// that force's work over the frame).
+Eigen::Vector3d VelocityAfterOneFrame(const ObjectSpec& s, core::FlowField& flow,
+                                      double deck_height, bool pressure_gradient) {
+  WorldParams p;
+  p.gravity_m_s2 = 0.0;
+  p.ground.deck_height_m = deck_height;
+  p.pressure_gradient_force = pressure_gradient;
+  std::string err;
+  auto world = World::Create(p, &err);
+  EXPECT_NE(world, nullptr) << err;
+  const ObjectHandle h = world->AddObject(s, &err);
+  EXPECT_TRUE(h.valid()) << err;
+  world->Step(flow, kFrame);
+  ObjectPose pose;
+  world->Pose(h, &pose);
+  return pose.velocity;
+}
+
 // A neutrally buoyant body (mass rho V) in air accelerating uniformly,
 // u = a t x: the undisturbed pressure gradient -dp/dx = rho a pushes it as it
 // pushes the air it displaces, so it accelerates with the air and the
@@ -264,27 +285,15 @@ TEST(AeroLoads, PressureGradientOfASteadyStagnationFlow) {
   };
   const double r = 0.5, m = 100.0, k = 2.0;
   const Eigen::Vector3d x0(3.0, 0.0, 2.0);
+  ObjectSpec s;
+  s.object_id = "ball";
+  s.shape = ShapeKind::kSphere;
+  s.dimensions = {r, 0, 0};
+  s.mass_kg = m;
+  s.initial_position = x0;
+  Stagnation flow;
   auto velocity_after_frame = [&](bool pressure_gradient) {
-    WorldParams p;
-    p.gravity_m_s2 = 0.0;
-    p.ground.deck_height_m = -1000.0;
-    p.pressure_gradient_force = pressure_gradient;
-    std::string err;
-    auto world = World::Create(p, &err);
-    EXPECT_NE(world, nullptr) << err;
-    ObjectSpec s;
-    s.object_id = "ball";
-    s.shape = ShapeKind::kSphere;
-    s.dimensions = {r, 0, 0};
-    s.mass_kg = m;
-    s.initial_position = x0;
-    const ObjectHandle h = world->AddObject(s, &err);
-    EXPECT_TRUE(h.valid()) << err;
-    Stagnation flow;
-    world->Step(flow, kFrame);
-    ObjectPose pose;
-    world->Pose(h, &pose);
-    return pose.velocity;
+    return VelocityAfterOneFrame(s, flow, -1000.0, pressure_gradient);
   };
   const double volume = 4.0 / 3.0 * kPi * r * r * r;
   // (1 + C_a) rho V A A x: the added mass's share of the air's acceleration
@@ -398,26 +407,14 @@ TEST(AeroLoads, PressureGradientNextToTheDeckIsDifferencedUpward) {
   const Eigen::Vector3d d(2.0, 2.0, 0.2);
   const double m = 100.0, volume = d.prod();  // h = cbrt(0.8) / 2 = 0.46 m > 0.3 m.
   const Eigen::Vector3d x0(1.0, 0.0, kDeck + 0.3);   // Bottom face 0.2 m clear of the deck.
+  ObjectSpec s;
+  s.object_id = "plate";
+  s.dimensions = d;
+  s.mass_kg = m;
+  s.initial_position = x0;
+  Impinging flow;
   auto velocity_after_frame = [&](bool pressure_gradient) {
-    WorldParams p;
-    p.gravity_m_s2 = 0.0;
-    p.ground.deck_height_m = kDeck;
-    p.pressure_gradient_force = pressure_gradient;
-    std::string err;
-    auto world = World::Create(p, &err);
-    EXPECT_NE(world, nullptr) << err;
-    ObjectSpec s;
-    s.object_id = "plate";
-    s.dimensions = d;
-    s.mass_kg = m;
-    s.initial_position = x0;
-    const ObjectHandle h = world->AddObject(s, &err);
-    EXPECT_TRUE(h.valid()) << err;
-    Impinging flow;
-    world->Step(flow, kFrame);
-    ObjectPose pose;
-    world->Pose(h, &pose);
-    return pose.velocity;
+    return VelocityAfterOneFrame(s, flow, kDeck, pressure_gradient);
   };
   const Eigen::Vector3d rel(x0.x(), 0.0, x0.z() - kDeck);
   const Eigen::Vector3d expected =
