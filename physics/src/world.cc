@@ -715,7 +715,8 @@ void WorldImpl::UpdateFluidForce(Object& o, double t) {
   // dt / 2), is what cancels: the body's motion never enters the air's
   // acceleration, exactly so in a steady linear flow. Without a previous
   // sample (a new or reset body, after non-finite air) Du/Dt = J u, the
-  // steady part. Added mass (C_a rho V (Du/Dt - dv/dt)) is not modelled.
+  // steady part. The added mass's share, C_a rho V Du/Dt, is applied with
+  // this force in ApplyBuoyancy (its inertia is in the body's ODE mass).
   // With flow_every_substep the samples are dated by sub-step while a flow
   // refreshed once per frame (the wake's) changes only between frames: its
   // change then lands in the frame's first sub-step, h instead of dt, with

@@ -29,7 +29,8 @@
 // which the panel loads, referred to one static pressure, leave out): 21 %
 // of the weight of a 1 kg, 1 x 2 x 3 ft box, < 2 % for most objects; and the
 // rest of the undisturbed flow's pressure gradient, rho V Du/Dt
-// (WorldParams::pressure_gradient_force).
+// (WorldParams::pressure_gradient_force), and an added mass C_a rho V
+// (WorldParams::added_mass_coefficient).
 //
 // Thread safety: a World is not thread safe; distinct Worlds may be used from
 // distinct threads (ODE is initialized once per process and per thread, and
@@ -208,7 +209,9 @@ class World {
   // that velocity within the frame.
   void SetHook(std::string_view aircraft_id, const Eigen::Vector3d& position,
                const Eigen::Vector3d& velocity);
-  // Sets the air density (kg/m^3). REQUIRES: finite and > 0.
+  // Sets the air density (kg/m^3), and with it the added mass of every
+  // rigid body (see WorldParams::added_mass_coefficient). REQUIRES: finite
+  // and > 0.
   void set_air_density(double rho_kg_m3);
 
   // Advances the world by one solver frame of dt_frame seconds in
