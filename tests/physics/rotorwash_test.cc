@@ -35,13 +35,21 @@ struct Outcome {
   int bounces = 0;             // Impacts that sent it back up (vz < -0.3 then > +0.1 m/s).
   double max_rise = 0.0;       // Highest centre of mass above its start (m).
   double max_clearance = 0.0;  // Highest lowest corner above the ground (m): > 0 is airborne.
-  // Within the modelled wake (2 m inside its reach along the ground): the
-  // highest lowest corner (m), and the flights: times that corner rose
-  // above 2 cm after touching down (below 0.5 cm), sampled every frame; 2
-  // or more is a bounce.
+  // Within the modelled wake (2 m inside its reach along the ground),
+  // sampled every frame: the highest lowest corner (m); the flights, times
+  // that corner rose above 2 cm after touching down (below 0.5 cm); and the
+  // rebounds, flights that began where a flight with the corner above
+  // kThrownClearance ended (a thrown box that lands and leaves the ground
+  // again; hops of a few cm in a row are not rebounds).
   double max_clearance_inside = 0.0;
   int flights = 0;
+  int rebounds = 0;
 };
+
+// Lowest-corner clearance (m) above which a box counts as thrown into the
+// air: 4 times the 5 cm ground-shielding gap (below which its bottom is
+// still shielded), and far above the few-cm hops of a 1 kg box.
+constexpr double kThrownClearance = 0.2;
 
 // Height (m) of the lowest corner of a box of edge lengths d at a pose.
 double LowestCorner(const ObjectPose& p, const Eigen::Vector3d& d) {
@@ -57,7 +65,7 @@ double LowestCorner(const ObjectPose& p, const Eigen::Vector3d& d) {
 // Reference design Figure 10: identical boxes 1 ft (radial) x 2 ft x 3 ft
 // tall, i.e. 6 sq ft of frontal area facing the rotor, at the same distance
 // from the rotor axis (12 m, 1.47 R: the outwash region, 16-22 m/s at
-// 0.1-1.2 m height in this wake), on bearings 120 deg apart so that they do
+// 0.1-1.2 m height in this wake), on bearings 360 deg / n apart so that they do
 // not interact, friction 0.6, restitution 0.3. They differ only in mass.
 // The wake is grown to reach `reach` (m) from the axis along the ground.
 std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double seconds,
@@ -99,6 +107,7 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
   std::vector<Outcome> out(masses.size());
   std::vector<double> prev_vz(masses.size(), 0.0);
   std::vector<bool> aloft(masses.size(), false);
+  std::vector<double> flight_top(masses.size(), 0.0);  // Last flight's top corner (m).
   const int frames = static_cast<int>(seconds / dt);
   ObjectPose p;
   for (int f = 0; f < frames; ++f) {
@@ -117,8 +126,12 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
         if (!aloft[i] && clearance > 0.02) {
           aloft[i] = true;
           ++out[i].flights;
+          if (flight_top[i] > kThrownClearance) ++out[i].rebounds;
+          flight_top[i] = clearance;
         } else if (aloft[i] && clearance < 0.005) {
           aloft[i] = false;
+        } else if (aloft[i]) {
+          flight_top[i] = std::max(flight_top[i], clearance);
         }
       }
       prev_vz[i] = p.velocity.z();
@@ -236,18 +249,22 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
   // while a box is 2 m inside the wake's 26 m reach along the ground (beyond
   // it the truncated wake's free ends are not a model of the outwash).
   // Measured here: highest lowest corner 5.17 / 4.10 / 0.08 / 5.20 / 1.50 /
-  // 0.32 / 1.33 / 0.05 m, flights 1 / 1 / 2 / 1 / 1 / 2 / 1 / 1 (6 thrown, 2
-  // bounce; the counts are separate: box 5 does both). Thrown boxes fly
-  // metres high, carried by the wake like the near-neutrally buoyant bodies
-  // they are, and many land beyond the modelled region, where their bounces
-  // are not counted. The count moves with the wake's set-up: a wake grown
-  // to 33 m (6 s) gave 8 thrown and 2 bouncing, one grown to 40 m (4 s) 5
-  // and 5. The thresholds sit below all three. Without the pressure-gradient
-  // force and the added mass (WorldParams::pressure_gradient_force off,
-  // added_mass_coefficient 0): 3 thrown, 1 bounces (fails). Heavier boxes are
-  // thrown less: 0.3 kg 6 of 8 and 1 bounce; the 1 kg (cardboard) box of
-  // the test above hops 3 cm: the outcome turns on the box's weight
-  // against its roof suction.
+  // 0.32 / 1.33 / 0.05 m, flights 1 / 1 / 2 / 1 / 1 / 2 / 1 / 1: 6 thrown,
+  // 1 rebound (box 5 lands from 0.32 m at 21.5 m and leaves the ground
+  // again; box 2's two flights are 8 and 3.5 cm hops, not a rebound). Thrown
+  // boxes fly metres high, carried by the wake like the near-neutrally
+  // buoyant bodies they are, and most land beyond the modelled region,
+  // where their bounces are not counted. The counts move with the wake's
+  // set-up: a wake grown to 33 m (6 s) gave 8 thrown and 2 rebounding, one
+  // grown to 40 m (4 s) 5 and 3. The thresholds sit at or below all three.
+  // Without the pressure-gradient force and the added mass
+  // (WorldParams::pressure_gradient_force off, added_mass_coefficient 0)
+  // this set-up gives 3 thrown and no rebound (fails), but the 33 m and 40 m
+  // set-ups give 6 and 4 thrown, 1 and 3 rebounding: those forces tip the
+  // balance here, they are not what throws the box. Heavier boxes are
+  // thrown less: 0.3 kg 6 of 8 (1 rebound); the 1 kg (cardboard) box of the
+  // test above hops 3 cm: the outcome turns on the box's weight against its
+  // roof suction.
   const std::vector<Outcome> o = RunFigure10(std::vector<double>(8, 0.25), 10.0, 12.0, 26.0);
   ASSERT_EQ(o.size(), 8u);
   int thrown = 0, bounced = 0;
@@ -255,19 +272,20 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
     RecordProperty("box_" + std::to_string(i),
                    "max_clearance_inside_m " + std::to_string(o[i].max_clearance_inside) +
                        " max_clearance_m " + std::to_string(o[i].max_clearance) + " flights " +
-                       std::to_string(o[i].flights));
-    // Thrown into the air: its lowest corner 0.2 m up, 4 times the 5 cm
-    // ground-shielding gap (below which its bottom is still shielded) and 8
-    // times the 2.5 cm that tipping over an edge lifts a corner.
-    if (o[i].max_clearance_inside > 0.2) ++thrown;
-    // Bounces: it lands (corner below 0.5 cm) and leaves the ground again
-    // (above 2 cm: beyond the contact's compliance and a tip's rocking).
-    if (o[i].flights >= 2) ++bounced;
+                       std::to_string(o[i].flights) + " rebounds " +
+                       std::to_string(o[i].rebounds));
+    // Thrown into the air: its lowest corner above kThrownClearance (tipping
+    // over an edge keeps that edge on the ground: it lifts the centre 2.5
+    // cm, not the lowest corner).
+    if (o[i].max_clearance_inside > kThrownClearance) ++thrown;
+    // Bounces: thrown, it lands (corner below 0.5 cm) and leaves the ground
+    // again (above 2 cm: beyond the contact's compliance).
+    if (o[i].rebounds >= 1) ++bounced;
     // Every one of them leaves its spot: the wash carries it outward.
     EXPECT_GT(o[i].displacement, 5.0) << "box " << i;
   }
-  // Thrown: 5-8 of 8 in the three set-ups; bounced: 2-5 of 8.
-  // Without the pressure-gradient force and the added mass: 3 thrown.
+  // Thrown: 5-8 of 8 in the three set-ups; bounced: 1-3 of 8. Without the
+  // pressure-gradient force and the added mass, here: 3 and 0.
   EXPECT_GE(thrown, 4);
   EXPECT_GE(bounced, 1);
 }
