@@ -20,12 +20,10 @@ constexpr double kFrame = 1.0 / 17.19;  // UH-60A blade passage (s).
 constexpr double kRho = 1.225;
 constexpr double kG = 9.80665;
 
-std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_gradient = true,
-                                 double added_mass = WorldParams{}.added_mass_coefficient) {
+std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_gradient = true) {
   WorldParams p;
   p.ground = ground;
   p.pressure_gradient_force = pressure_gradient;
-  p.added_mass_coefficient = added_mass;
   std::string err;
   auto w = World::Create(p, &err);
   EXPECT_NE(w, nullptr) << err;
@@ -365,12 +363,16 @@ TEST(Contact, BoxesStackAndCollide) {
 TEST(Contact, RestitutionSetsTheReboundHeight) {
   // A sphere dropped from rest hits the ground at sqrt(2 g h) and leaves at
   // e times that (ODE's bounce acts on the normal contact velocity), so it
-  // rises to e^2 h. Aerodynamics off (k1 = k2 = cd0 = 0) and no added mass
-  // to isolate contact. (The rebound depends on where in a sub-step the
-  // impact falls: an added mass of 0.26 % of the ball's, which delays the
-  // impact by 0.6 ms, gave 0.073 m instead of 0.091 m at e = 0.3.)
+  // rises to e^2 h. Aerodynamics off (k1 = k2 = cd0 = 0) to isolate
+  // contact; the added mass (0.26 % of the ball's) delays the impact by 0.6
+  // ms. Contacts are found at sub-step starts, so the ball sinks into the
+  // ground by up to one sub-step's travel, sqrt(2 g h) h_sub = 2.1 cm,
+  // before it rebounds from there: the apex is low by up to that depth,
+  // whatever e is (drop heights 1.000-1.014 m in 2 mm steps gave 0.81-1.01
+  // e^2 h at e = 0.3, 0.97-0.99 at e = 0.7, with or without the added mass).
+  const double h_sub = kFrame / WorldParams{}.substeps_per_frame;
   for (double e : {0.3, 0.7}) {
-    auto world = MakeWorld({}, true, 0.0);
+    auto world = MakeWorld();
     ObjectSpec s;
     s.object_id = "ball";
     s.shape = ShapeKind::kSphere;
@@ -394,10 +396,14 @@ TEST(Contact, RestitutionSetsTheReboundHeight) {
       if (bounced) apex = std::max(apex, p.position.z() - 0.1);
     }
     ASSERT_TRUE(bounced);
-    // 5 % of e^2 h: the apex is sampled once per frame (at most
-    // g dt^2 / 8 = 4 mm low), the impact falls inside a 4.8 ms sub-step
-    // (up to g h_sub / v_impact ~ 1 % in speed), and the contact layer of 1 mm.
-    EXPECT_NEAR(apex, e * e * h, 0.05 * e * e * h) << "e = " << e;
+    // Above: 5 % of e^2 h, for the impact speed's error within a sub-step
+    // (g h_sub / v_impact ~ 1 %, 2 % in height) and the 1 mm contact layer.
+    // Below: that, the sinking depth, and the once-per-frame sampling of
+    // the apex (at most g dt^2 / 8 = 4 mm low). A rebound at e instead of
+    // e^2 (0.3 h) or none fails either bound at both e.
+    const double sink = std::sqrt(2.0 * kG * h) * h_sub;
+    EXPECT_LT(apex, 1.05 * e * e * h) << "e = " << e;
+    EXPECT_GT(apex, 0.95 * e * e * h - sink - kG * kFrame * kFrame / 8.0) << "e = " << e;
   }
 }
 
