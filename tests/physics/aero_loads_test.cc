@@ -141,10 +141,10 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   // referred to one static pressure, leave out). A box of mass rho V floats;
   // one of 2 rho V starts to fall at (m - rho V) g / (m + C_a rho V) =
   // g / (2 + C_a) (the added mass has inertia, no weight; g / 2 without
-  // it): after one frame it moves at
-  // 0.29 m/s, where its drag (q C_D A = 0.025 N) is 1.7 % of the net
-  // 1.5 N, growing from 0, so the velocity is < 1 % low; tolerance 3 %. A
-  // sphere of 2 rho V likewise (drag 1 % of the net force at the end).
+  // it): after one frame it moves at 0.23 m/s, where its drag (q C_D A =
+  // 0.016 N) is 1.1 % of the net 1.5 N, growing from 0, so the velocity is
+  // < 1 % low; tolerance 3 %. A sphere of 2 rho V likewise (drag < 1 % of
+  // the net force at the end).
   // Without the buoyancy both would fall at g: 100 % off.
   const double g = 9.80665;
   auto world = MakeWorld(g);
