@@ -211,7 +211,7 @@ TEST(World, AirDensitySetsTheAddedMassOfBodiesOldAndNew) {
   // falls from rest in non-finite air (no aerodynamic load, only gravity and
   // buoyancy) at g (m - rho V) / (m + C_a rho V), both terms at the density
   // set last, whether it was set before or after the body was added. Had
-  // the added mass kept the old density it would fall 12 % faster; the
+  // the added mass kept the old density it would fall 14 % faster; the
   // 1e-9 m/s tolerance is round-off (semi-implicit Euler is exact here).
   const double rho = 2.0 * 1.225, r = 0.5, m = 2.0;
   const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
