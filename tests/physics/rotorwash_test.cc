@@ -242,31 +242,29 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
   // its weight less its buoyancy is 0.40 N, against ~20 N of separated-flow
   // suction on its 1 x 2 ft roof and +4.8 N of the air's pressure gradient
   // (rho V Du/Dt, the outwash curving over it) at the first frame, so it
-  // leaves the ground at once and tumbles outward in the wash. Eight boxes
-  // on bearings 45 deg apart (they fly outward, apart): the wake's vortices
-  // meet each at a different phase, and how high each flies and whether it
-  // bounces differ from box to box, so the assertions count boxes, and only
-  // while a box is 2 m inside the wake's 26 m reach along the ground (beyond
-  // it the truncated wake's free ends are not a model of the outwash).
-  // Measured here: highest lowest corner 5.17 / 4.10 / 0.08 / 5.20 / 1.50 /
-  // 0.32 / 1.33 / 0.05 m, flights 1 / 1 / 2 / 1 / 1 / 2 / 1 / 1: 6 thrown,
-  // 1 rebound (box 5 lands from 0.32 m at 21.5 m and leaves the ground
-  // again; box 2's two flights are 8 and 3.5 cm hops, not a rebound). Thrown
-  // boxes fly metres high, carried by the wake like the near-neutrally
-  // buoyant bodies they are, and most land beyond the modelled region,
-  // where their bounces are not counted. The counts move with the wake's
-  // set-up: a wake grown to 33 m (6 s) gave 8 thrown and 2 rebounding, one
-  // grown to 40 m (4 s) 5 and 3. The thresholds sit at or below all three.
-  // Without the pressure-gradient force and the added mass
-  // (WorldParams::pressure_gradient_force off, added_mass_coefficient 0)
-  // this set-up gives 3 thrown and no rebound (fails), but the 33 m and 40 m
-  // set-ups give 6 and 4 thrown, 1 and 3 rebounding: those forces tip the
-  // balance here, they are not what throws the box. Heavier boxes are
-  // thrown less: 0.3 kg 6 of 8 (1 rebound); the 1 kg (cardboard) box of the
-  // test above hops 3 cm: the outcome turns on the box's weight against its
-  // roof suction.
-  const std::vector<Outcome> o = RunFigure10(std::vector<double>(8, 0.25), 10.0, 12.0, 26.0);
-  ASSERT_EQ(o.size(), 8u);
+  // leaves the ground at once and tumbles outward in the wash. Sixteen
+  // boxes on bearings 22.5 deg apart (they fly outward, apart: 4.7 m between
+  // neighbours at the start): the wake's vortices meet each at a different
+  // phase, and how high each flies and whether it bounces differ from box to
+  // box, so the assertions count boxes, and only while a box is 2 m inside
+  // the wake's reach along the ground (beyond it the truncated wake's free
+  // ends are not a model of the outwash). The wake is grown to 40 m so that
+  // thrown boxes, which fly metres high carried by the wake like the
+  // near-neutrally buoyant bodies they are, mostly land inside it (with a
+  // 26 m wake most land beyond, and only 2 of 16 rebounds are seen there).
+  // Measured here: 11 thrown, 6 rebounding (a thrown box that lands and
+  // leaves the ground again; two hops of a few cm are not a rebound).
+  // Perturbed set-ups: spots 11.5 / 12.5 m 12 / 3 and 10 / 3; 5 s 11 / 6;
+  // wakes of 36 / 44 m 11 / 2 and 13 / 4; 33 m (6 s) 16 / 2. Without the
+  // pressure-gradient force and the added mass (WorldParams::
+  // pressure_gradient_force off, added_mass_coefficient 0): 6 thrown, 4
+  // rebounding (26 m wake: 5 / 1): those forces double the count; they are
+  // not alone in throwing the box (its roof suction is 50 times its net
+  // weight). Heavier boxes are thrown less: 0.3 kg 6 of 8 (26 m wake); the 1
+  // kg (cardboard) box of the test above hops 3 cm: the outcome turns on the
+  // box's weight against its roof suction.
+  const std::vector<Outcome> o = RunFigure10(std::vector<double>(16, 0.25), 4.0, 12.0, 40.0);
+  ASSERT_EQ(o.size(), 16u);
   int thrown = 0, bounced = 0;
   for (size_t i = 0; i < o.size(); ++i) {
     RecordProperty("box_" + std::to_string(i),
@@ -284,9 +282,9 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
     // Every one of them leaves its spot: the wash carries it outward.
     EXPECT_GT(o[i].displacement, 5.0) << "box " << i;
   }
-  // Thrown: 5-8 of 8 in the three set-ups; bounced: 1-3 of 8. Without the
-  // pressure-gradient force and the added mass, here: 3 and 0.
-  EXPECT_GE(thrown, 4);
+  // Thrown: 10-16 of 16 over the set-ups above (6 without the two forces):
+  // at least half. Rebounds: 2-6 of 16: at least one.
+  EXPECT_GE(thrown, 8);
   EXPECT_GE(bounced, 1);
 }
 
