@@ -221,6 +221,13 @@ class WorldImpl {
   void UpdateFluidForce(Object& o, double t);
   void ApplyAero(Object& o);
   void ApplyBuoyancy(Object& o);
+  // Returns a rigid body's translational inertia (kg): its mass plus the
+  // added mass C_a rho V (WorldParams::added_mass_coefficient), which has
+  // no weight (ApplyBuoyancy cancels gravity's pull on it); the inertia
+  // tensor stays the body's own. REQUIRES: o.volume set.
+  double InertialMass(const Object& o) const {
+    return o.spec.mass_kg + params_.added_mass_coefficient * rho_ * o.volume;
+  }
   double SurfaceHeightBelow(const Vector3d& p) const;
   double GroundExposure(const Vector3d& n, const Vector3d& p) const;
   void Guard(Object& o);
@@ -382,16 +389,14 @@ void WorldImpl::BuildRigid(Object& o) {
     case ShapeKind::kCable:
       return;  // Not a rigid body.
   }
-  // Added mass: translational inertia only (the inertia tensor stays the
-  // body's own); its weight is cancelled in ApplyBuoyancy.
-  m.mass += params_.added_mass_coefficient * rho_ * ShapeVolume(s);
+  o.volume = ShapeVolume(s);
+  m.mass = InertialMass(o);
   dBodySetMass(b, &m);
   dGeomSetBody(g, b);
   dBodySetPosition(b, s.initial_position.x(), s.initial_position.y(), s.initial_position.z());
   SetBodyQuat(b, s.initial_orientation.normalized());
   o.bodies.push_back(b);
   o.geoms.push_back(g);
-  o.volume = ShapeVolume(s);
   o.probe_h = std::max(0.01, 0.5 * std::cbrt(o.volume));
 
   const double a_geom = GeometricReferenceArea(s);
@@ -786,14 +791,14 @@ void WorldImpl::ApplyBuoyancy(Object& o) {
 
 void WorldImpl::SetAirDensity(double rho) {
   // The added mass scales with the density: reset every rigid body's mass.
+  rho_ = rho;
   for (Object& o : objects_) {
     if (!o.live || o.volume <= 0.0) continue;
     dMass m;
     dBodyGetMass(o.bodies[0], &m);
-    m.mass = o.spec.mass_kg + params_.added_mass_coefficient * rho * o.volume;
+    m.mass = InertialMass(o);
     dBodySetMass(o.bodies[0], &m);
   }
-  rho_ = rho;
 }
 
 void WorldImpl::ApplyAero(Object& o) {
