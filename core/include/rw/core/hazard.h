@@ -276,6 +276,20 @@ struct HazardGridState {
 bool Evaluate(const HazardGridModel& model, const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
               double air_density_kg_m3, HazardGridState* state, std::string* error = nullptr);
 
+// Computes the force and index of the cells [first_cell, first_cell + count)
+// from the air velocities (m/s, site frame, relative to the deck) at their
+// field points (K per cell, model.PointIndex order: velocities.col(k + K i)
+// is station k of cell first_cell + i), then recomputes the state's summary
+// (cells_per_index, max_force_n, max_force_cell, nonfinite_cells) over the
+// whole grid. Each cell gets the same bits as a whole-grid evaluation with
+// the same velocities. For grids refreshed in slices over several frames.
+// Returns false with *error set, leaving the state unchanged, on a bad range,
+// a wrong column count, a bad density or a state of another grid.
+bool EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int count,
+                             const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                             double air_density_kg_m3, HazardGridState* state,
+                             std::string* error = nullptr);
+
 }  // namespace rw::core
 
 #endif  // RW_CORE_HAZARD_H_

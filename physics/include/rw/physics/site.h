@@ -217,7 +217,21 @@ struct SiteSnapshot {
   std::shared_ptr<const SiteSnapshotData> data;  // Null until SaveState.
 };
 
-class SiteState;
+// The evolving state of a site (wakes, objects, hazard grid, scratch),
+// made by SiteModel::NewState. Opaque: use the functions below.
+class SiteState {
+ public:
+  struct Impl;
+  explicit SiteState(std::unique_ptr<Impl> impl);
+  ~SiteState();
+  SiteState(const SiteState&) = delete;
+  SiteState& operator=(const SiteState&) = delete;
+  Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 // The immutable model of a site.
 class SiteModel {

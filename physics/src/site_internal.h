@@ -1,0 +1,169 @@
+// Internals of the site pipeline (rw/physics/site.h): the state's parts and
+// the two evaluator adapters that make one batch of a frame.
+#ifndef RW_PHYSICS_SITE_INTERNAL_H_
+#define RW_PHYSICS_SITE_INTERNAL_H_
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rw/core/flow_field.h"
+#include "rw/core/hazard.h"
+#include "rw/core/induced_velocity.h"
+#include "rw/core/segments.h"
+#include "rw/core/wake.h"
+#include "rw/physics/site.h"
+#include "rw/physics/world.h"
+
+namespace rw::physics {
+
+// Copies count segments of src (from column 0) into dst from column at,
+// scaling their circulation by scale. REQUIRES: dst has the capacity.
+void CopySegments(const core::SegmentSet& src, double scale, int at, core::SegmentSet* dst);
+
+// An evaluator that adds frozen external sources (the other aircraft's
+// wakes) to every evaluation a wake step asks for. With no external
+// sources it passes the call through unchanged (same bits).
+class WithExternalSources final : public core::InducedVelocityEvaluator {
+ public:
+  explicit WithExternalSources(core::InducedVelocityEvaluator* inner) : inner_(inner) {}
+  // Sets the external sources (not owned; may be null or empty).
+  void set_external(const core::SegmentSet* external) { external_ = external; }
+  void Evaluate(const core::SegmentSet& sources, core::CoreModel model,
+                const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                Eigen::Ref<Eigen::Matrix3Xd> velocities) override;
+
+ private:
+  core::InducedVelocityEvaluator* inner_;
+  const core::SegmentSet* external_ = nullptr;
+  core::SegmentSet combined_;
+};
+
+// The flow the world sees in a frame: its first request evaluates the
+// world's points together with the frame's other points (grid slice,
+// personnel, queries) in one batch; later requests (flow_every_substep)
+// evaluate the world's points alone.
+class BatchFlow final : public core::FlowField {
+ public:
+  BatchFlow(core::InducedVelocityEvaluator* evaluator, const core::SegmentSet* sources,
+            core::CoreModel core_model, Eigen::Vector3d freestream,
+            const Eigen::Matrix3Xd* extra_points, int extra_count, Eigen::Matrix3Xd* batch_points,
+            Eigen::Matrix3Xd* batch_velocity);
+  void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                Eigen::Ref<Eigen::Matrix3Xd> velocities) override;
+  // Evaluates the extra points alone if no request came (a world without
+  // objects). Returns the column of the first extra point in *batch_velocity.
+  int Finish();
+  // Returns the points of the batch (world's and extra).
+  int batch_size() const { return batch_size_; }
+  // Returns the wall time (s) spent evaluating inside Velocity.
+  double evaluation_s() const { return evaluation_s_; }
+
+ private:
+  void EvaluateInto(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                    Eigen::Ref<Eigen::Matrix3Xd> velocities);
+
+  core::InducedVelocityEvaluator* evaluator_;
+  const core::SegmentSet* sources_;
+  core::CoreModel core_model_;
+  Eigen::Vector3d freestream_;
+  const Eigen::Matrix3Xd* extra_points_;
+  int extra_count_;
+  Eigen::Matrix3Xd* batch_points_;
+  Eigen::Matrix3Xd* batch_velocity_;
+  bool batched_ = false;
+  int extra_offset_ = 0;
+  int batch_size_ = 0;
+  double evaluation_s_ = 0.0;
+};
+
+// The wake of one aircraft (or of one that left and is fading out).
+struct WakeSlot {
+  std::string aircraft_id;
+  const core::AircraftType* type = nullptr;  // Into the model's catalog.
+  double turns = 0.0;                        // Chosen once, at creation.
+  int release_steps_per_convection_step = 1; // Chosen once, at creation.
+  std::unique_ptr<core::WakeModel> model;
+  std::unique_ptr<core::WakeState> state;
+  core::WakeInputs inputs;
+  bool fading = false;          // The aircraft left (or changed type): fading out.
+  double fade_elapsed_s = 0.0;  // Time since the fade started (s).
+  bool seen = false;            // Scratch: present in this frame's inputs.
+  core::SegmentSet segments;    // Scratch: its segments and images, faded.
+
+  // Returns the fade factor of its circulation, 1 .. 0.
+  double FadeFactor(double fade_out_s) const {
+    if (!fading) return 1.0;
+    const double f = 1.0 - fade_elapsed_s / fade_out_s;
+    return f > 0.0 ? f : 0.0;
+  }
+};
+
+struct SiteState::Impl {
+  const SiteModel* model = nullptr;
+  core::ParallelFor parallel_for;
+  std::vector<std::unique_ptr<WakeSlot>> wakes;  // In creation order.
+  std::unique_ptr<World> world;
+  std::unique_ptr<core::InducedVelocityEvaluator> wake_evaluator;
+  std::unique_ptr<core::InducedVelocityEvaluator> field_evaluator;
+  core::WakeEnvironment environment;  // Applied at the last Step.
+  std::optional<core::HazardGridModel> grid_model;
+  std::optional<core::HazardGridState> grid_state;
+  std::optional<core::HazardModel> person_model;  // The person and thresholds (grid and personnel).
+  int grid_cursor = 0;  // First cell of the next slice.
+  long long frames = 0;
+  double time_s = 0.0;
+  // Scratch, kept between frames so that their capacity is reused.
+  core::SegmentSet all_segments;
+  core::SegmentSet external;
+  Eigen::Matrix3Xd extra_points;
+  Eigen::Matrix3Xd batch_points;
+  Eigen::Matrix3Xd batch_velocity;
+  std::vector<ObjectHandle> handles;
+  std::vector<PhysicsEvent> physics_events;
+  std::vector<int> person_inputs;  // Accepted personnel: input index.
+  std::vector<int> query_inputs;   // Accepted queries: input index.
+};
+
+struct SiteSnapshotData {
+  struct Wake {
+    std::string aircraft_id;
+    std::string type_name;
+    double turns = 0.0;
+    int release_steps_per_convection_step = 1;
+    std::unique_ptr<core::WakeState> state;
+    core::WakeInputs inputs;
+    bool fading = false;
+    double fade_elapsed_s = 0.0;
+  };
+  std::vector<Wake> wakes;
+  WorldSnapshot world;
+  core::WakeEnvironment environment;
+  std::optional<core::HazardGridState> grid_state;
+  int grid_cursor = 0;
+  long long frames = 0;
+  double time_s = 0.0;
+};
+
+// Creates the wake of an aircraft of type for a frame of period dt (s),
+// starting at input's pose. Returns null with *error on failure.
+std::unique_ptr<WakeSlot> NewWakeSlot(const SiteModel& model, const core::AircraftType& type,
+                                      const AircraftInput& input, double rho_kg_m3, double dt,
+                                      std::string* error);
+
+// Builds the wake model of a slot from its turns and frame step.
+std::unique_ptr<core::WakeModel> BuildSlotWakeModel(const SiteModel& model,
+                                                    const core::AircraftType& type, double turns,
+                                                    int release_steps_per_convection_step,
+                                                    std::string* error);
+
+// Fills the slot's wake inputs from an aircraft input (pose, thrust, rotor
+// speeds, environment).
+void SetSlotInputs(const AircraftInput& input, const core::WakeEnvironment& environment,
+                   WakeSlot* slot);
+
+}  // namespace rw::physics
+
+#endif  // RW_PHYSICS_SITE_INTERNAL_H_

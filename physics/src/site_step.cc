@@ -1,0 +1,327 @@
+// One frame of a site (rw/physics/site.h, Step): aircraft to wakes, wake
+// steps, the one evaluation batch, the world step, the hazard.
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "rw/physics/site.h"
+#include "site_internal.h"
+
+namespace rw::physics {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+void Reject(const char* source, const std::string& key, const core::Status& status,
+            FrameOutputs* out) {
+  out->events.push_back({source, key, status.message()});
+}
+
+// Matches the frame's aircraft to the wakes: updates the present ones,
+// starts the new ones, starts the fade of the absent ones and drops the
+// faded ones.
+void UpdateWakes(const SiteModel& model, SiteState::Impl& s, const FrameInputs& inputs,
+                 double dt, FrameOutputs* out) {
+  const SiteConfig& c = model.config();
+  for (auto& w : s.wakes) w->seen = false;
+  for (size_t i = 0; i < inputs.aircraft.size(); ++i) {
+    const AircraftInput& a = inputs.aircraft[i];
+    if (core::Status st = ValidateAircraftInput(model, a); !st.ok()) {
+      Reject("aircraft", a.aircraft_id, st, out);
+      continue;
+    }
+    WakeSlot* live = nullptr;
+    for (auto& w : s.wakes) {
+      if (!w->fading && w->aircraft_id == a.aircraft_id) live = w.get();
+    }
+    if (live != nullptr && live->seen) {
+      Reject("aircraft", a.aircraft_id, core::Status::Error("aircraft_id given twice in one frame"), out);
+      continue;
+    }
+    if (live != nullptr && live->type->name != a.type_name) {
+      // A new type under an old id: the old wake fades, a new one starts.
+      live->fading = true;
+      live = nullptr;
+    }
+    if (live == nullptr) {
+      if (static_cast<int>(s.wakes.size()) >= c.limits.max_aircraft) {
+        Reject("aircraft", a.aircraft_id,
+               core::Status::Error("the site already has " + std::to_string(s.wakes.size()) +
+                                   " wakes, its limit (limits.max_aircraft)"),
+               out);
+        continue;
+      }
+      std::string error;
+      std::unique_ptr<WakeSlot> slot = NewWakeSlot(model, *model.FindType(a.type_name), a,
+                                                   s.environment.air_density_kg_m3, dt, &error);
+      if (slot == nullptr) {
+        Reject("aircraft", a.aircraft_id, core::Status::Error("cannot start its wake: " + error), out);
+        continue;
+      }
+      live = slot.get();
+      s.wakes.push_back(std::move(slot));
+    }
+    live->seen = true;
+    SetSlotInputs(a, s.environment, live);
+  }
+  for (auto& w : s.wakes) {
+    if (!w->seen) w->fading = true;
+    if (w->fading) {
+      w->fade_elapsed_s += dt;
+      // No new vorticity; the released wake convects on, held in place.
+      std::fill(w->inputs.thrust_n.begin(), w->inputs.thrust_n.end(), 0.0);
+      w->inputs.aircraft[0].velocity.setZero();
+      w->inputs.aircraft[0].angular_velocity.setZero();
+      w->inputs.environment = s.environment;
+    }
+  }
+  std::erase_if(s.wakes, [&](const std::unique_ptr<WakeSlot>& w) {
+    return w->fading && w->fade_elapsed_s >= c.fade_out_s;
+  });
+}
+
+// Fills every slot's segment set (faded) and their union in s.all_segments.
+void CollectSegments(const SiteModel& model, SiteState::Impl& s) {
+  int total = 0;
+  for (auto& w : s.wakes) {
+    core::BuildWakeSegments(*w->model, *w->state, &w->segments);
+    total += w->segments.size();
+  }
+  s.all_segments.Reserve(total);
+  int at = 0;
+  for (auto& w : s.wakes) {
+    CopySegments(w->segments, w->FadeFactor(model.config().fade_out_s), at, &s.all_segments);
+    at += w->segments.size();
+  }
+  s.all_segments.count = total;
+}
+
+// Advances every wake one frame; each sees the others' segments of the start
+// of the frame as frozen external sources.
+void StepWakes(const SiteModel& model, SiteState::Impl& s, double dt) {
+  if (s.wakes.size() > 1) CollectSegments(model, s);
+  WithExternalSources evaluator(s.wake_evaluator.get());
+  for (size_t i = 0; i < s.wakes.size(); ++i) {
+    WakeSlot& w = *s.wakes[i];
+    if (s.wakes.size() > 1) {
+      s.external.Reserve(s.all_segments.size());
+      int at = 0;
+      for (size_t j = 0; j < s.wakes.size(); ++j) {
+        if (j == i) continue;
+        CopySegments(s.wakes[j]->segments, s.wakes[j]->FadeFactor(model.config().fade_out_s), at,
+                     &s.external);
+        at += s.wakes[j]->segments.size();
+      }
+      s.external.count = at;
+      evaluator.set_external(&s.external);
+    }
+    core::StepWake(*w.model, w.inputs, *w.state, evaluator, dt);
+  }
+}
+
+// The cables' hooks follow their aircraft.
+void SetHooks(SiteState::Impl& s) {
+  for (const auto& w : s.wakes) {
+    if (w->fading) continue;
+    const core::AircraftPose& p = w->inputs.aircraft[0];
+    const Eigen::Vector3d hook = HookPosition(*w->type, p.position, p.orientation);
+    const Eigen::Vector3d v = p.velocity + p.angular_velocity.cross(hook - p.position);
+    s.world->SetHook(w->aircraft_id, hook, v);
+  }
+}
+
+// Lays out this frame's points besides the world's: the grid slice, then
+// every accepted person, then every accepted query. Returns the grid slice
+// (first cell, count).
+std::pair<int, int> LayOutExtraPoints(const SiteModel& model, SiteState::Impl& s,
+                                      const FrameInputs& inputs, double dt, int* extra_count,
+                                      FrameOutputs* out) {
+  const SiteConfig& c = model.config();
+  std::pair<int, int> slice{0, 0};
+  int n = 0;
+  int grid_points = 0;
+  if (s.grid_model) {
+    const int cells = s.grid_model->cell_count();
+    int count = cells;
+    if (c.hazard.refresh_hz > 0.0 && c.hazard.refresh_hz * dt < 1.0) {
+      count = std::clamp(static_cast<int>(std::ceil(cells * c.hazard.refresh_hz * dt)), 1, cells);
+    }
+    count = std::min(count, cells - s.grid_cursor);
+    slice = {s.grid_cursor, count};
+    grid_points = count * s.grid_model->hazard().station_count();
+    n += grid_points;
+  }
+  const int person_points = s.person_model->person_point_count();
+  s.person_inputs.clear();
+  for (size_t i = 0; i < inputs.personnel.size(); ++i) {
+    const PersonInput& p = inputs.personnel[i];
+    core::Status st = ValidatePersonInput(model, p);
+    if (st.ok() && static_cast<int>(s.person_inputs.size()) >= c.limits.max_personnel) {
+      st = core::Status::Error("more than the site's limit of " +
+                               std::to_string(c.limits.max_personnel) + " personnel");
+    }
+    if (!st.ok()) {
+      Reject("personnel", p.person_id, st, out);
+      continue;
+    }
+    s.person_inputs.push_back(static_cast<int>(i));
+    n += person_points;
+  }
+  s.query_inputs.clear();
+  int query_points = 0;
+  for (size_t i = 0; i < inputs.queries.size(); ++i) {
+    const FlowQueryInput& q = inputs.queries[i];
+    core::Status st = ValidateFlowQuery(model, q);
+    if (st.ok() && query_points + q.points.cols() > c.limits.max_query_points) {
+      st = core::Status::Error("the frame's queries exceed the site's limit of " +
+                               std::to_string(c.limits.max_query_points) + " points");
+    }
+    if (!st.ok()) {
+      Reject("flow_query", q.query_id, st, out);
+      continue;
+    }
+    s.query_inputs.push_back(static_cast<int>(i));
+    query_points += static_cast<int>(q.points.cols());
+  }
+  n += query_points;
+  if (s.extra_points.cols() < n) s.extra_points.resize(3, n);
+  int at = 0;
+  if (s.grid_model) {
+    const int k = s.grid_model->hazard().station_count();
+    s.extra_points.middleCols(at, grid_points) =
+        s.grid_model->field_points().middleCols(slice.first * k, grid_points);
+    at += grid_points;
+  }
+  for (int i : s.person_inputs) {
+    s.person_model->PersonPoints(inputs.personnel[i].feet_m, s.extra_points.middleCols(at, person_points));
+    at += person_points;
+  }
+  for (int i : s.query_inputs) {
+    const Eigen::Matrix3Xd& q = inputs.queries[i].points;
+    s.extra_points.middleCols(at, q.cols()) = q;
+    at += static_cast<int>(q.cols());
+  }
+  *extra_count = n;
+  return slice;
+}
+
+}  // namespace
+
+void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, double dt,
+          FrameOutputs* out) {
+  assert(std::isfinite(dt) && dt > 0.0);
+  const Clock::time_point t0 = Clock::now();
+  SiteState::Impl& s = state.impl();
+  const SiteConfig& c = model.config();
+  out->events.clear();
+
+  // 1. The environment (a bad one is rejected; the last good one stays).
+  if (core::Status st = ValidateEnvironment(model, inputs.environment); !st.ok()) {
+    Reject("environment", "", st, out);
+  } else {
+    if (inputs.environment.air_density_kg_m3 != s.environment.air_density_kg_m3) {
+      s.world->set_air_density(inputs.environment.air_density_kg_m3);
+    }
+    s.environment = inputs.environment;
+  }
+
+  // 2-3. Wakes.
+  UpdateWakes(model, s, inputs, dt, out);
+  StepWakes(model, s, dt);
+  CollectSegments(model, s);
+  const Clock::time_point t1 = Clock::now();
+
+  // 4-5. The one evaluation batch, made inside the world's step.
+  int extra_count = 0;
+  const std::pair<int, int> slice = LayOutExtraPoints(model, s, inputs, dt, &extra_count, out);
+  SetHooks(s);
+  BatchFlow flow(s.field_evaluator.get(), &s.all_segments, c.wake.core_model,
+                 s.environment.Freestream(), &s.extra_points, extra_count, &s.batch_points,
+                 &s.batch_velocity);
+  s.world->Step(flow, dt);
+  const Clock::time_point t2 = Clock::now();
+  const int extra_at = flow.Finish();
+  const Clock::time_point t3 = Clock::now();
+
+  // 6. Hazard: the grid slice, then the personnel.
+  int at = extra_at;
+  out->grid_refreshed = false;
+  out->grid_sweep_complete = false;
+  const double rho = s.environment.air_density_kg_m3;
+  if (s.grid_model && slice.second > 0) {
+    const int points = slice.second * s.grid_model->hazard().station_count();
+    const bool ok = core::EvaluateHazardGridCells(*s.grid_model, slice.first, slice.second,
+                                                  s.batch_velocity.middleCols(at, points), rho,
+                                                  &*s.grid_state, nullptr);
+    assert(ok);
+    (void)ok;
+    at += points;
+    out->grid_refreshed = true;
+    s.grid_cursor = slice.first + slice.second;
+    if (s.grid_cursor >= s.grid_model->cell_count()) {
+      s.grid_cursor = 0;
+      out->grid_sweep_complete = true;
+    }
+  }
+  out->personnel.resize(s.person_inputs.size());
+  if (!s.person_inputs.empty()) {
+    const core::HazardModel* hazard = &*s.person_model;
+    const int pp = hazard->person_point_count();
+    for (size_t i = 0; i < s.person_inputs.size(); ++i) {
+      const PersonInput& p = inputs.personnel[s.person_inputs[i]];
+      out->personnel[i].person_id = p.person_id;
+      hazard->EvaluatePerson(s.batch_velocity.middleCols(at, pp), rho, p.heading_rad,
+                             &out->personnel[i].hazard, nullptr);
+      at += pp;
+    }
+  }
+  out->queries.resize(s.query_inputs.size());
+  for (size_t i = 0; i < s.query_inputs.size(); ++i) {
+    const FlowQueryInput& q = inputs.queries[s.query_inputs[i]];
+    out->queries[i].query_id = q.query_id;
+    out->queries[i].velocities = s.batch_velocity.middleCols(at, q.points.cols());
+    at += static_cast<int>(q.points.cols());
+  }
+  const Clock::time_point t4 = Clock::now();
+
+  // Outputs.
+  ++s.frames;
+  s.time_s += dt;
+  s.world->DrainEvents(&s.physics_events);
+  for (const PhysicsEvent& e : s.physics_events) out->events.push_back({"physics", e.object_id, e.message});
+  s.physics_events.clear();
+  s.world->Handles(&s.handles);
+  out->objects.resize(s.handles.size());
+  for (size_t i = 0; i < s.handles.size(); ++i) {
+    ObjectOutput& o = out->objects[i];
+    const ObjectSpec* spec = s.world->Spec(s.handles[i]);
+    o.object_id = spec->object_id;
+    o.is_cable = spec->shape == ShapeKind::kCable;
+    s.world->Pose(s.handles[i], &o.pose);
+    if (o.is_cable) {
+      s.world->CableNodes(s.handles[i], &o.cable_nodes);
+    } else {
+      o.cable_nodes.resize(3, 0);
+    }
+  }
+  out->frame = s.frames;
+  out->sim_time_s = s.time_s;
+  out->frame_period_s = dt;
+  out->aircraft_count = static_cast<int>(s.wakes.size());
+  int elements = 0;
+  for (const auto& w : s.wakes) elements += w->state->segment_count();
+  out->wake_elements = elements;
+  out->eval_points = flow.batch_size();
+  const Clock::time_point t5 = Clock::now();
+  out->timing.wake_s = Seconds(t1 - t0);
+  out->timing.flow_s = Seconds(t3 - t2) + flow.evaluation_s();
+  out->timing.world_s = Seconds(t2 - t1) - flow.evaluation_s();
+  out->timing.hazard_s = Seconds(t4 - t3);
+  out->timing.total_s = Seconds(t5 - t0);
+}
+
+}  // namespace rw::physics
