@@ -6,6 +6,10 @@ target_include_directories(rw_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rw_server PUBLIC rw_physics rw_idl fastrtps fastcdr yaml-cpp
                                        Threads::Threads)
+# sd_notify for the Type=notify service (systemd_notify.cc); not in any public
+# header, so private.
+pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+target_link_libraries(rw_server PRIVATE PkgConfig::LIBSYSTEMD)
 # Fallback locations compiled into the library (DefaultAircraftDir(),
 # DefaultDdsProfilePath()); environment variables override them at run time.
 target_compile_definitions(rw_server PRIVATE
