@@ -55,6 +55,9 @@ if(RW_BUILD_SERVER)
   add_subdirectory(server)
 endif()
 
+# cmake --install: binaries, config, catalog, DDS profiles, systemd unit.
+include(cmake/RwInstall.cmake)
+
 if(RW_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

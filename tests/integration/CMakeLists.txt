@@ -19,3 +19,23 @@ if(TARGET rotorwash-sim)
                    ${CMAKE_CURRENT_BINARY_DIR}/sim_cli)
   set_tests_properties(integration_sim_cli PROPERTIES TIMEOUT 120)
 endif()
+
+# ---- systemd unit and install rules (branch systemd) ----------------------
+# `cmake --install` into a DESTDIR stage puts binaries, config, catalog, DDS
+# profiles and the unit in their FHS places, and `systemd-analyze verify`
+# finds nothing to say about the installed rotorwashd.service. Skips (77)
+# without systemd-analyze.
+set(rw_installed_tools "")
+foreach(tool rotorwashd rotorwash-flow rotorwash-sim rotorwash-station)
+  if(TARGET ${tool})
+    list(APPEND rw_installed_tools ${tool})
+  endif()
+endforeach()
+string(REPLACE ";" "," rw_installed_tools "${rw_installed_tools}")
+add_test(NAME integration_systemd_unit
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/systemd_unit
+                 ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_BINDIR}
+                 ${RW_INSTALL_CONFIG_DIR} ${RW_SYSTEMD_UNIT_DIR} "${rw_installed_tools}")
+set_tests_properties(integration_systemd_unit PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# ---- end systemd -----------------------------------------------------------
