@@ -28,14 +28,22 @@ function(rw_add_tool name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RW_BIN_DIR})
 endfunction()
 
-# One tool per directory: server/tools/<name>/main.cc (plus any other .cc in
-# that directory) becomes the executable <name>. A missing or empty tools/
-# directory builds no tool.
+# One tool per directory: server/tools/<name>/main.cc becomes the executable
+# <name>; the directory's other .cc files (the tool's own code) become the
+# library <name>-lib, which the tool's tests in tests/tools/<name>/ link too.
+# A missing or empty tools/ directory builds no tool.
 file(GLOB RW_TOOL_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*/main.cc)
 foreach(main ${RW_TOOL_MAINS})
   get_filename_component(tool_dir ${main} DIRECTORY)
   get_filename_component(tool_name ${tool_dir} NAME)
   file(GLOB tool_sources CONFIGURE_DEPENDS ${tool_dir}/*.cc)
-  rw_add_tool(${tool_name} ${tool_sources})
+  list(REMOVE_ITEM tool_sources ${main})
+  rw_add_tool(${tool_name} ${main})
+  if(tool_sources)
+    add_library(${tool_name}-lib STATIC ${tool_sources})
+    target_link_libraries(${tool_name}-lib PUBLIC rw_server)
+    target_include_directories(${tool_name}-lib PUBLIC ${tool_dir})
+    rw_target_flags(${tool_name}-lib)
+    target_link_libraries(${tool_name} PRIVATE ${tool_name}-lib)
+  endif()
 endforeach()
-

@@ -148,7 +148,7 @@ std::string DefaultText(const FlagSpec& f) {
 
 std::string FormatNumber(double v) {
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
   return buf;
 }
 
@@ -221,13 +221,14 @@ std::string FlagsUsage(const std::vector<FlagSpec>& flags) {
       const bool integer = std::holds_alternative<int*>(f.target);
       const std::string bounds =
           std::holds_alternative<double*>(f.target) || integer ? BoundsText(f, integer) : "";
-      if (!bounds.empty()) text += "; " + bounds;
+      std::string facts = bounds;
       if (f.required) {
-        text += "; required";
+        facts += (facts.empty() ? "" : "; ") + std::string("required");
       } else {
         const std::string d = DefaultText(f);
-        text += "; default " + (d.empty() ? std::string("none") : d);
+        facts += (facts.empty() ? "" : "; ") + std::string("default ") + (d.empty() ? "none" : d);
       }
+      text += "\n(" + facts + ")";
     }
     if (head.size() + 1 > kColumn) {
       out += head + "\n" + std::string(kColumn, ' ');

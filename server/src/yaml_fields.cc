@@ -10,13 +10,6 @@
 
 namespace rw::server {
 
-std::string FormatNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::string DefaultConfigPath(const std::string& name) {
   const char* env = std::getenv("RW_CONFIG_DIR");
   if (env != nullptr && env[0] != '\0') return std::string(env) + "/" + name;

@@ -13,15 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "rw/server/cli_flags.h"  // FormatNumber.
+
 namespace rw::server {
 
 // Whether a field must be present. An optional field that is absent leaves
 // the output untouched (the struct's documented default); present, it must be
 // valid like a required one.
 enum class Presence { kRequired, kOptional };
-
-// Formats a double for messages with enough digits to see what was read.
-std::string FormatNumber(double v);
 
 // Returns where the config file `name` (e.g. "hazard.yaml") is:
 // $RW_CONFIG_DIR/name if RW_CONFIG_DIR is set and non-empty, else the source

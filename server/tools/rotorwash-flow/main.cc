@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "rw/server/flow_tool.h"
+#include "flow_tool.h"
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
-  return rw::server::RunFlowTool(args, std::cout, std::cerr);
+  return rw::tools::RunFlowTool(args, std::cout, std::cerr);
 }

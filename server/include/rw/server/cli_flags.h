@@ -37,12 +37,12 @@ struct FlagSpec {
   // Where the value goes: a string, a double, an int (integer values), a
   // bool (a switch without a value: --help), a 3-vector ("X,Y,Z"), a choice.
   std::variant<std::string*, double*, int*, bool*, Eigen::Vector3d*, ChoiceTarget> target;
-  std::string unit;        // Unit in messages and usage ("s", "N", "m").
+  std::string unit{};      // Unit in messages and usage ("s", "N", "m").
   double min = -std::numeric_limits<double>::infinity();  // Bounds of a number or int.
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  // The bound min itself is not allowed.
   bool required = false;       // The flag must be given.
-  std::string default_text;    // Shown as the default in the usage; empty: the target's value.
+  std::string default_text{};  // Shown as the default in the usage; empty: the target's value.
 };
 
 // Parses args (without the program name) into the flags' targets. Returns
@@ -59,7 +59,7 @@ std::string FlagsUsage(const std::vector<FlagSpec>& flags);
 // Returns true if name is in given.
 bool FlagGiven(const std::vector<std::string>& given, const std::string& name);
 
-// Formats a number for messages (%.6g).
+// Formats a number for messages, with enough digits (10) to see what was read.
 std::string FormatNumber(double v);
 
 // Formats a double in its shortest round-trip form (CSV output).

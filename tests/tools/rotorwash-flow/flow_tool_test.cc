@@ -1,7 +1,8 @@
-// Tests of the rotorwash-flow library (server/src/flow_tool.cc): argument
-// parsing (every bad case gives a message and exit code 2), the points CSV
-// reader, and short real runs of the UH-60A wake checked against physics.
-#include "rw/server/flow_tool.h"
+// Tests of rotorwash-flow's own code (server/tools/rotorwash-flow/flow_tool.cc):
+// argument parsing (every bad case gives a message and exit code 2) and
+// short real runs of the UH-60A wake through the site pipeline, checked
+// against physics.
+#include "flow_tool.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -17,8 +18,9 @@
 
 #include "rw/core/wake.h"
 #include "rw/server/aircraft_catalog.h"
+#include "rw/server/physics_config.h"
 
-namespace rw::server {
+namespace rw::tools {
 namespace {
 
 namespace fs = std::filesystem;
@@ -76,31 +78,31 @@ ToolRun RunTool(const std::vector<std::string>& args) {
 
 TEST(FlowToolArgsTest, DefaultsAndAllFlags) {
   FlowToolOptions o;
-  std::string error;
-  ASSERT_TRUE(ParseFlowToolArgs({"--aircraft", "UH-60A", "--hub", "1,2,3", "--points", "in.csv",
-                                 "--out", "out.csv"},
-                                &o, &error))
-      << error;
+  core::Status st = ParseFlowToolArgs({"--aircraft", "UH-60A", "--hub", "1,2,3", "--points", "in.csv",
+                                       "--out", "out.csv"},
+                                      &o);
+  ASSERT_TRUE(st.ok()) << st.message();
   EXPECT_EQ(o.aircraft, "UH-60A");
   EXPECT_EQ(o.hub, Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(o.duration_s, 20.0);
   EXPECT_EQ(o.average_s, 5.0);
   EXPECT_EQ(o.threads, 2);
-  EXPECT_EQ(o.evaluator, FlowEvaluator::kMultipole);
+  EXPECT_EQ(o.evaluator, 0);  // Multipole.
   EXPECT_EQ(o.turns, 0.0);
   EXPECT_EQ(o.azimuth_step_deg, 18.0);
-  EXPECT_FALSE(o.root_trailer);
-  EXPECT_EQ(o.frame_step, 1);
+  EXPECT_EQ(o.root_trailer, 0);
+  EXPECT_EQ(o.release_steps_per_convection_step, 0);  // One convection step per frame.
   EXPECT_EQ(o.wind, Eigen::Vector3d::Zero());
   EXPECT_LE(o.weight_n, 0.0);  // The type's default.
 
-  ASSERT_TRUE(ParseFlowToolArgs(
+  st = ParseFlowToolArgs(
       {"--aircraft=XV-15", "--weight-n", "50000", "--hub", "-1.5,2e1,30", "--deck-height", "-2",
        "--wind=5,-1,0", "--duration", "3", "--average", "3", "--points", "a", "--out", "b",
        "--threads", "4", "--evaluator", "direct", "--turns", "12.5", "--azimuth-step-deg", "10",
-       "--catalog", "/x", "--root-trailer", "1", "--frame-step", "5"},
-      &o, &error))
-      << error;
+       "--catalog", "/x", "--root-trailer", "1", "--release-steps-per-convection-step", "5",
+       "--physics", "/p.yaml"},
+      &o);
+  ASSERT_TRUE(st.ok()) << st.message();
   EXPECT_EQ(o.aircraft, "XV-15");
   EXPECT_EQ(o.weight_n, 50000.0);
   EXPECT_EQ(o.hub, Eigen::Vector3d(-1.5, 20, 30));
@@ -109,9 +111,10 @@ TEST(FlowToolArgsTest, DefaultsAndAllFlags) {
   EXPECT_EQ(o.duration_s, 3.0);
   EXPECT_EQ(o.average_s, 3.0);
   EXPECT_EQ(o.threads, 4);
-  EXPECT_EQ(o.evaluator, FlowEvaluator::kDirect);
-  EXPECT_TRUE(o.root_trailer);
-  EXPECT_EQ(o.frame_step, 5);
+  EXPECT_EQ(o.evaluator, 1);  // Direct.
+  EXPECT_EQ(o.root_trailer, 1);
+  EXPECT_EQ(o.release_steps_per_convection_step, 5);
+  EXPECT_EQ(o.physics_path, "/p.yaml");
   EXPECT_EQ(o.turns, 12.5);
   EXPECT_EQ(o.azimuth_step_deg, 10.0);
   EXPECT_EQ(o.catalog_dir, "/x");
@@ -150,14 +153,17 @@ TEST(FlowToolArgsTest, EveryBadArgumentGivesAMessageAndExitCode2) {
       {{"--wind", "5,0"}, "--wind needs 3 comma-separated numbers"},
       {{"--wind", "5,0,nan"}, "--wind component 3: \"nan\" is not a finite number"},
       {{"--wind", "5,,0"}, "--wind component 2: is empty"},
-      {{"--threads", "0"}, "--threads must be in [1, 256]"},
-      {{"--threads", "1.5"}, "--threads needs an integer"},
-      {{"--evaluator", "fast"}, "--evaluator must be direct or multipole"},
+      {{"--threads", "0"}, "--threads must be an integer in 1..256 (got 0)"},
+      {{"--threads", "1.5"}, "--threads must be an integer in 1..256, got \"1.5\""},
+      {{"--evaluator", "fast"}, "--evaluator must be multipole or direct (got \"fast\")"},
       {{"--turns", "-3"}, "--turns must be in (0, 1000]"},
       {{"--azimuth-step-deg", "0"}, "--azimuth-step-deg must be in (0, 90]"},
-      {{"--root-trailer", "2"}, "--root-trailer must be 0 or 1"},
-      {{"--frame-step", "2.5"}, "--frame-step must be an integer in 1..64"},
-      {{"--frame-step", "0"}, "--frame-step must be an integer in 1..64"},
+      {{"--root-trailer", "2"}, "--root-trailer must be an integer in 0..1"},
+      {{"--release-steps-per-convection-step", "2.5"},
+       "--release-steps-per-convection-step must be an integer in 0..64"},
+      {{"--release-steps-per-convection-step", "65"},
+       "--release-steps-per-convection-step must be an integer in 0..64"},
+      {{"--physics", ""}, "--physics needs a non-empty value"},
       {{"--deck-height", "x"}, "--deck-height \"x\" is not a number"},
       {{"--duration", "1", "--duration", "2"}, "--duration is given twice"},
       {{"stray"}, "unexpected argument \"stray\""},
@@ -249,57 +255,6 @@ TEST(FlowToolArgsTest, BadInputsFoundAfterParsing) {
   }
 }
 
-// ---------------------------------------------------------------- points CSV
-
-bool Read(const std::string& text, Eigen::Matrix3Xd* p, std::string* error) {
-  std::istringstream in(text);
-  return ReadPointsCsv(in, "pts.csv", p, error);
-}
-
-TEST(FlowToolCsvTest, CommentsBlankLinesWhiteSpaceAndCrlf) {
-  Eigen::Matrix3Xd p;
-  std::string error;
-  ASSERT_TRUE(Read("# a comment\n\n x , y ,z\r\n1,2,3\r\n  # indented comment\n\n-4.5, 5e-1 ,6\n",
-                   &p, &error))
-      << error;
-  ASSERT_EQ(p.cols(), 2);
-  EXPECT_EQ(p.col(0), Eigen::Vector3d(1, 2, 3));
-  EXPECT_EQ(p.col(1), Eigen::Vector3d(-4.5, 0.5, 6));
-}
-
-TEST(FlowToolCsvTest, ErrorsNameTheLine) {
-  Eigen::Matrix3Xd p;
-  std::string e;
-  EXPECT_FALSE(Read("x,y\n1,2\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv:1: expected the header \"x,y,z\", got \"x,y\"");
-  EXPECT_FALSE(Read("# c\n1,2,3\n", &p, &e));  // Data where the header belongs.
-  EXPECT_EQ(e, "pts.csv:2: expected the header \"x,y,z\", got \"1,2,3\"");
-  EXPECT_FALSE(Read("x,y,z\n1,2,3\n# c\n1,2,3,4\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv:4: expected 3 comma-separated numbers x,y,z, got 4 fields in \"1,2,3,4\"");
-  EXPECT_FALSE(Read("x,y,z\n1,abc,3\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv:2: y \"abc\" is not a number");
-  EXPECT_FALSE(Read("x,y,z\n1,2,nan\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv:2: z \"nan\" is not a finite number");
-  EXPECT_FALSE(Read("x,y,z\n,2,3\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv:2: x is empty");
-  EXPECT_FALSE(Read("x,y,z\n# only comments\n\n", &p, &e));
-  EXPECT_EQ(e, "pts.csv: no points after the header");
-  EXPECT_FALSE(Read("\n# nothing\n", &p, &e));
-  EXPECT_NE(e.find("pts.csv: empty points file"), std::string::npos);
-}
-
-TEST(FlowToolCsvTest, ShippedExampleFileReads) {
-  Eigen::Matrix3Xd p;
-  std::string error;
-  ASSERT_TRUE(ReadPointsFile(std::string(RW_SOURCE_DIR) + "/config/points/uh60a_outwash_profile.csv",
-                             &p, &error))
-      << error;
-  // The radial profile reaches 5 R (41 m) at 1 m and 0.5 m height.
-  EXPECT_GE(p.row(0).maxCoeff(), 5.0 * kR - 0.1);
-  EXPECT_GE(p.cols(), 40);
-  EXPECT_GT(p.row(2).minCoeff(), 0.0);
-}
-
 // ---------------------------------------------------------------- real runs
 
 std::vector<std::vector<double>> ReadOutput(const std::string& path, std::string* header) {
@@ -383,45 +338,47 @@ TEST(FlowToolRunTest, FarUpwindPointSeesTheWind) {
 }
 
 TEST(FlowToolRunTest, AutomaticTurnsFollowTheRule) {
+  // The tool serves its points: the site's wake policy sees them as the
+  // region, so the wake reaches the farthest point plus R within [5, 80]
+  // turns in ground effect, and keeps 8 turns out of it.
   core::AircraftType type;
   std::string error;
-  ASSERT_TRUE(LoadAircraftType(kCatalogDir, "UH-60A", &type, &error)) << error;
+  ASSERT_TRUE(server::LoadAircraftType(kCatalogDir, "UH-60A", &type, &error)) << error;
+  const physics::WorldParams world;
   FlowToolOptions o;
   Eigen::Matrix3Xd near(3, 1), far(3, 2);
   near.col(0) << 3.0, 0.0, 1.0;
   far.col(0) << 10.0, 0.0, 1.0;
   far.col(1) << 0.0, 41.0, 1.0;
-  bool ige = false;
-  // In ground effect (7.62 m < 2.5 R): TurnsToReach(reach + R) clamped to [5, 80].
+  auto turns = [&](const Eigen::Matrix3Xd& points) {
+    return physics::SiteWakeTurns(FlowSiteConfig(o, type, world, points), type, o.hub, 0.0, 1.225);
+  };
   o.hub = {0.0, 0.0, 7.62};
   const double v_h = core::HoverInducedVelocity(type.default_gross_weight_n, kR, 1.225);
   const double expected_far =
       core::TurnsToReach(type.rotors[0], core::WakeParams{}, 7.62, v_h, 41.0 + kR);
-  EXPECT_NEAR(ChooseWakeTurns(o, type, far, &ige), std::clamp(expected_far, 5.0, 80.0), 1e-12);
-  EXPECT_TRUE(ige);
-  EXPECT_GE(ChooseWakeTurns(o, type, near, &ige), 5.0);
-  EXPECT_LT(ChooseWakeTurns(o, type, near, &ige), ChooseWakeTurns(o, type, far, &ige));
+  EXPECT_NEAR(turns(far), std::clamp(expected_far, 5.0, 80.0), 1e-12);
+  EXPECT_GE(turns(near), 5.0);
+  EXPECT_LT(turns(near), turns(far));
   Eigen::Matrix3Xd very_far(3, 1);
   very_far.col(0) << 500.0, 0.0, 1.0;
-  EXPECT_EQ(ChooseWakeTurns(o, type, very_far, &ige), 80.0);
+  EXPECT_EQ(turns(very_far), 80.0);
   // Out of ground effect (hub 3 R above the deck): 8 turns.
   o.hub = {0.0, 0.0, 3.0 * kR};
-  EXPECT_EQ(ChooseWakeTurns(o, type, far, &ige), 8.0);
-  EXPECT_FALSE(ige);
+  EXPECT_EQ(turns(far), 8.0);
   // The deck counts: hub 30 m over a deck at 25 m is in ground effect.
   o.hub = {0.0, 0.0, 30.0};
   o.deck_height_m = 25.0;
-  ChooseWakeTurns(o, type, far, &ige);
-  EXPECT_TRUE(ige);
+  EXPECT_GT(turns(far), 8.0);
   // --turns overrides.
   o.turns = 12.0;
-  EXPECT_EQ(ChooseWakeTurns(o, type, far, &ige), 12.0);
+  EXPECT_EQ(turns(far), 12.0);
 }
 
 TEST(FlowToolRunTest, SameBitsOnOneAndTwoThreadsAndMultipoleAgrees) {
   core::AircraftType type;
   std::string error;
-  ASSERT_TRUE(LoadAircraftType(kCatalogDir, "UH-60A", &type, &error)) << error;
+  ASSERT_TRUE(server::LoadAircraftType(kCatalogDir, "UH-60A", &type, &error)) << error;
   Eigen::Matrix3Xd points(3, 3);
   points << 4.0, 10.0, 0.0,  // x
       0.0, 0.0, -16.4,           // y
@@ -430,24 +387,29 @@ TEST(FlowToolRunTest, SameBitsOnOneAndTwoThreadsAndMultipoleAgrees) {
   o.hub = {0.0, 0.0, 7.62};
   o.duration_s = 1.0;
   o.average_s = 0.5;
-  o.evaluator = FlowEvaluator::kDirect;
+  o.evaluator = 1;  // Direct.
+  const physics::WorldParams world;
   FlowResults a, b, m;
   FlowRunSummary s;
   int code = 0;
   o.threads = 1;
-  ASSERT_TRUE(RunFlow(o, type, points, nullptr, &a, &s, &error, &code)) << error;
+  core::Status st = RunFlow(o, type, world, points, nullptr, &a, &s, &code);
+  ASSERT_TRUE(st.ok()) << st.message();
   o.threads = 2;
-  ASSERT_TRUE(RunFlow(o, type, points, nullptr, &b, &s, &error, &code)) << error;
+  st = RunFlow(o, type, world, points, nullptr, &b, &s, &code);
+  ASSERT_TRUE(st.ok()) << st.message();
   // The core evaluators split work into fixed chunks: identical bits.
   EXPECT_EQ(a.mean_velocity, b.mean_velocity);
   EXPECT_EQ(a.speed_mean, b.speed_mean);
   EXPECT_EQ(a.speed_peak, b.speed_peak);
   EXPECT_EQ(s.frames, 17);  // round(1 s x 17.19 Hz).
+  EXPECT_EQ(s.frame_s, 1.0 / type.BladePassageHz());
   EXPECT_EQ(a.window_frames, 9);  // round(0.5 s / (1/17 s)).
-  o.evaluator = FlowEvaluator::kMultipole;
-  ASSERT_TRUE(RunFlow(o, type, points, nullptr, &m, &s, &error, &code)) << error;
-  // The tool asks the multipole for 1e-6 relative error per evaluation; over
-  // 86 wake steps of a young (4-turn, not yet chaotic) wake such
+  o.evaluator = 0;  // Multipole.
+  st = RunFlow(o, type, world, points, nullptr, &m, &s, &code);
+  ASSERT_TRUE(st.ok()) << st.message();
+  // The site asks the multipole for 1e-4 relative error per evaluation; over
+  // 17 wake steps of a young (4-turn, not yet chaotic) wake such
   // perturbations stay far below 1 % of the flow: 2 % of v_h (0.28 m/s).
   const double v_h = core::HoverInducedVelocity(type.default_gross_weight_n, kR, 1.225);
   for (int j = 0; j < 3; ++j) {
@@ -457,4 +419,4 @@ TEST(FlowToolRunTest, SameBitsOnOneAndTwoThreadsAndMultipoleAgrees) {
 }
 
 }  // namespace
-}  // namespace rw::server
+}  // namespace rw::tools
