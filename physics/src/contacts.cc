@@ -1,0 +1,48 @@
+// Contacts: the ODE near callback that turns colliding geom pairs into contact joints.
+#include "world_impl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace rw::physics {
+
+void WorldImpl::NearCallback(void* data, dGeomID g1, dGeomID g2) {
+  WorldImpl* w = static_cast<WorldImpl*>(data);
+  const uintptr_t t1 = reinterpret_cast<uintptr_t>(dGeomGetData(g1));
+  const uintptr_t t2 = reinterpret_cast<uintptr_t>(dGeomGetData(g2));
+  if (t1 == t2) return;  // Ground with ground, or links of one cable.
+  if (t1 == 0 && t2 == 0) return;
+  dBodyID b1 = dGeomGetBody(g1);
+  dBodyID b2 = dGeomGetBody(g2);
+  // Ground has no material of its own: an object-ground contact takes the
+  // object's friction and restitution; a pair takes their geometric-mean
+  // friction and mean restitution.
+  double mu, e;
+  if (t1 != 0 && t2 != 0) {
+    const ObjectSpec& s1 = w->objects_[t1 - 1].spec;
+    const ObjectSpec& s2 = w->objects_[t2 - 1].spec;
+    mu = std::sqrt(s1.friction * s2.friction);
+    e = 0.5 * (s1.restitution + s2.restitution);
+  } else {
+    const ObjectSpec& so = w->objects_[(t1 != 0 ? t1 : t2) - 1].spec;
+    mu = so.friction;
+    e = so.restitution;
+  }
+  const int max = std::min(w->params_.max_contacts_per_pair, kMaxContacts);
+  const int n = dCollide(g1, g2, max, &w->contact_buf_[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    dContact& c = w->contact_buf_[i];
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    if (e > 0.0) c.surface.mode |= dContactBounce;
+    c.surface.mu = mu;
+    c.surface.bounce = e;
+    c.surface.bounce_vel = w->params_.bounce_velocity_m_s;
+    c.surface.soft_erp = w->params_.contact_erp;
+    c.surface.soft_cfm = w->params_.contact_cfm;
+    dJointID j = dJointCreateContact(w->world_, w->contacts_, &c);
+    dJointAttach(j, b1, b2);
+  }
+}
+
+}  // namespace rw::physics

@@ -1,0 +1,182 @@
+// The private state and internal types of rw::physics::World, shared by the
+// files that implement it (one job each):
+//   ode_glue.cc       ODE initialization, collision serialization, conversions
+//   panels.cc         the aerodynamic control points of the rigid shapes
+//   rigid_body.cc     rigid bodies: ODE body, mass, geometry, panels
+//   cable.cc          cables: links, joints, the aircraft hook
+//   object_slots.cc   adding and removing objects (generational slots)
+//   flow_sampling.cc  the per-frame flow batch and the pressure-gradient force
+//   aero_loads.cc     aerodynamic loads and buoyancy
+//   guards.cc         resets and removal of objects whose state goes bad
+//   contacts.cc       contact generation (ODE near callback)
+//   world.cc          the ground, stepping and the World facade
+//   world_snapshot.cc SaveState / RestoreState
+//   world_params.cc   ValidateWorldParams
+// Not thread safe, like World.
+#ifndef RW_PHYSICS_SRC_WORLD_IMPL_H_
+#define RW_PHYSICS_SRC_WORLD_IMPL_H_
+
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ode_glue.h"
+#include "panels.h"
+#include "rw/core/aero_coefficients.h"
+#include "rw/core/flow_field.h"
+#include "rw/physics/object_spec.h"
+#include "rw/physics/world.h"
+
+namespace rw::physics {
+
+// Contact points per colliding geom pair at the most (the contact buffer).
+inline constexpr int kMaxContacts = 32;
+
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+// One body's state (site frame): position, velocity, angular velocity, orientation.
+struct BodyState {
+  Vector3d p, v, w;
+  Quaterniond q;
+};
+
+// One slot of the world: an object's spec (its model, fixed once added) and
+// its ODE bodies and per-frame state.
+struct Object {
+  ObjectSpec spec;
+  uint32_t generation = 1;
+  bool live = false;
+  std::vector<dBodyID> bodies;
+  std::vector<dGeomID> geoms;
+  std::vector<dJointID> joints;
+  dBodyID hook = nullptr;          // Kinematic hook body (attached cable).
+  std::vector<AeroElement> elements;
+  std::vector<BodyState> last_good;  // State at the start of the frame.
+  core::NewtonianBlendModel aero_model;  // The panel and cable-link coefficient model.
+  double ref_length = 0.0;
+  double volume = 0.0;               // Displaced air volume (m^3) of a rigid body; 0 for a cable.
+  double link_length = 0.0;          // Cable link length (m).
+  int point_offset = 0;              // First column in the point batch.
+  // Pressure-gradient force of the undisturbed flow (see
+  // WorldParams::pressure_gradient_force): 7 probes (centre, then +-h along
+  // site x, y, z) from column probe_offset of the batch; -1: none.
+  int probe_offset = -1;
+  double probe_h = 0.0;               // Probe offset h (m).
+  Vector3d probe_u{0, 0, 0};          // Air velocity at the centre at the last sample (m/s).
+  Vector3d probe_x{0, 0, 0};          // Position of the centre at that sample (m).
+  double probe_t = 0.0;               // Time of that sample (s).
+  bool probe_valid = false;           // probe_u / probe_x / probe_t hold a sample.
+  Vector3d fluid_force{0, 0, 0};      // rho V Du/Dt (N, site frame), held between samples.
+  double rest_timer = 0.0;
+  bool at_rest = false;
+  bool aero_ok = true;               // Air samples finite this frame.
+  bool reset_this_frame = false;
+  bool remove_pending = false;
+  int consecutive_resets = 0;
+};
+
+// An aircraft's hook point (m) and its velocity (m/s), as last set by SetHook.
+struct Hook {
+  Vector3d position{0, 0, 0};
+  Vector3d velocity{0, 0, 0};
+};
+
+// Formats a number for messages.
+std::string Num(double v);
+
+// The state behind World (see world.h); the World facade (world.cc) reads
+// its public members directly.
+class WorldImpl {
+ public:
+  explicit WorldImpl(const WorldParams& p);
+  ~WorldImpl();
+
+  // object_slots.cc
+  ObjectHandle Add(const ObjectSpec& spec, std::string* error);
+  bool Remove(ObjectHandle h);
+  Object* Get(ObjectHandle h) {
+    if (!h.valid() || h.index >= objects_.size()) return nullptr;
+    Object& o = objects_[h.index];
+    return (o.live && o.generation == h.generation) ? &o : nullptr;
+  }
+  const Object* Get(ObjectHandle h) const { return const_cast<WorldImpl*>(this)->Get(h); }
+  ObjectHandle Find(std::string_view id) const {
+    for (uint32_t i = 0; i < objects_.size(); ++i) {
+      if (objects_[i].live && objects_[i].spec.object_id == id) {
+        return ObjectHandle{i, objects_[i].generation};
+      }
+    }
+    return ObjectHandle{};
+  }
+  // world.cc
+  void Step(core::FlowField& flow, double dt);
+  bool Pose(const Object& o, ObjectPose* pose) const;
+  // cable.cc
+  void SetHook(std::string_view id, const Vector3d& p, const Vector3d& v);
+  void CableNodes(const Object& o, Eigen::Matrix3Xd* nodes) const;
+  // world_snapshot.cc
+  void Save(WorldSnapshot* s) const;
+  bool Restore(const WorldSnapshot& s, std::string* error);
+  // rigid_body.cc
+  void SetAirDensity(double rho);
+
+  WorldParams params_;
+  double rho_;
+  double time_s_ = 0.0;
+  long long frames_ = 0;
+  std::vector<Object> objects_;
+  std::map<std::string, Hook, std::less<>> hooks_;
+  std::vector<PhysicsEvent> events_;
+  Eigen::Matrix3Xd points_;  // Control points, site frame (m).
+  Eigen::Matrix3Xd air_;     // Air velocity at them (m/s).
+  int point_count_ = 0;
+
+ private:
+  void BuildRigid(Object& o);                       // rigid_body.cc
+  void BuildCable(Object& o, const Vector3d& top);  // cable.cc
+  // flow_sampling.cc
+  void Relayout();
+  void SamplePoints();
+  void SampleFlow(core::FlowField& flow, double t);
+  void UpdateFluidForce(Object& o, double t);
+  // aero_loads.cc
+  void ApplyAero(Object& o);
+  void ApplyBuoyancy(Object& o);
+  // Returns a rigid body's translational inertia (kg): its mass plus the
+  // added mass C_a rho V (WorldParams::added_mass_coefficient), which has
+  // no weight (ApplyBuoyancy cancels gravity's pull on it); the inertia
+  // tensor stays the body's own. REQUIRES: o.volume set.
+  double InertialMass(const Object& o) const {
+    return o.spec.mass_kg + params_.added_mass_coefficient * rho_ * o.volume;
+  }
+  // Returns the height (m) of the landing surface below p (world.cc).
+  double SurfaceHeightBelow(const Vector3d& p) const;
+  double GroundExposure(const Vector3d& n, const Vector3d& p) const;  // aero_loads.cc
+  // guards.cc
+  void Guard(Object& o);
+  void SaveGood(Object& o);
+  void RestoreGood(Object& o);
+  void Destroy(Object& o);  // object_slots.cc
+  void Event(const Object& o, std::string message) {
+    events_.push_back(PhysicsEvent{o.spec.object_id, std::move(message)});
+  }
+  static void NearCallback(void* data, dGeomID g1, dGeomID g2);  // contacts.cc
+
+  dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  dContact contact_buf_[kMaxContacts];
+};
+
+}  // namespace rw::physics
+
+#endif  // RW_PHYSICS_SRC_WORLD_IMPL_H_
