@@ -7,8 +7,7 @@
 // WorldParams are the model; the ODE bodies, joints, rest timers and guards are
 // the state, allocated when an object is added and reused every frame (Step's
 // own code does not allocate unless an object is removed or an event is
-// recorded; ODE's hash-space collision inside it does, ~1,300 small blocks
-// per frame for 3 boxes and a cable, measured by counting operator new).
+// recorded; ODE's collision detection inside it allocates).
 //
 // Flow sampling. The flow field is evaluated ONCE PER FRAME, in one batch for
 // every aerodynamic control point of every object (positions at the start of
