@@ -3,7 +3,9 @@
 #define RW_TESTS_PHYSICS_TEST_FLOWS_H_
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "rw/core/flow_field.h"
 
@@ -55,6 +57,24 @@ class CountingFlow final : public core::FlowField {
 
  private:
   Eigen::Vector3d v_;
+};
+
+// A gusting, sheared wind u_x = gust sin(2 pi t / period) + shear z (m/s),
+// at the time t (s) the caller sets before each step.
+class GustFlow final : public core::FlowField {
+ public:
+  GustFlow(double gust_m_s, double period_s, double shear_per_s)
+      : gust_(gust_m_s), omega_(2.0 * std::numbers::pi / period_s), shear_(shear_per_s) {}
+  void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                Eigen::Ref<Eigen::Matrix3Xd> velocities) override {
+    velocities.setZero();
+    velocities.row(0) = shear_ * points.row(2);
+    velocities.row(0).array() += gust_ * std::sin(omega_ * t);
+  }
+  double t = 0.0;  // Time (s) of the next evaluation.
+
+ private:
+  double gust_, omega_, shear_;
 };
 
 }  // namespace rw::physics::testing
