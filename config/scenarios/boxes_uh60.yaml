@@ -10,7 +10,7 @@
 # wake's vortices at its own phase): the test counts eight of them.
 #   rotorwash-sim --aircraft UH-60A --hub 0,0,4.57 \
 #     --objects config/scenarios/boxes_uh60.yaml --duration 10 --out /tmp/fig10
-# Field names and defaults: physics/include/rw/physics/object_yaml.h.
+# Field names and defaults: server/include/rw/server/object_config.h.
 - object_id: box_light
   shape: BOX
   dimensions: [0.3048, 0.6096, 0.9144]   # x radial 1 ft, y 2 ft, z 3 ft

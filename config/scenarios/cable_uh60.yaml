@@ -7,7 +7,7 @@
 #   rotorwash-sim --aircraft UH-60A --hub 0,0,7.62 --wind 3,0,0 \
 #     --root-trailer 1 --azimuth-step-deg 6 \
 #     --objects config/scenarios/cable_uh60.yaml --duration 10 --out /tmp/fig14
-# Field names and defaults: physics/include/rw/physics/object_yaml.h.
+# Field names and defaults: server/include/rw/server/object_config.h.
 - object_id: sling
   shape: CABLE
   dimensions: [0.0127, 0, 3.048]   # 1/2 in diameter, 10 ft long

@@ -1,9 +1,9 @@
 // Field-by-field reading of YAML config files with messages a user can act
 // on: "<file>: <field path>: <what is wrong>". Shared by the config loaders of
-// server/ (aircraft catalog, hazard config). Keys are checked against an
-// allowed list (typo protection), numbers must be finite, nothing is clamped.
-// The first error wins; later calls keep it. Not thread safe (one reader per
-// file); private to rw_server.
+// server/ (aircraft catalog, hazard, physics and object files). Keys are
+// checked against an allowed list (typo protection), numbers must be finite,
+// nothing is clamped. The first error wins; later calls keep it. Not thread
+// safe (one reader per file); private to rw_server.
 #ifndef RW_SERVER_YAML_FIELDS_H_
 #define RW_SERVER_YAML_FIELDS_H_
 

@@ -18,7 +18,6 @@ namespace rw::physics {
 namespace {
 
 using testing::Box;
-using testing::GustFlow;
 using testing::kFrame;
 using testing::MakeWorld;
 
@@ -59,7 +58,7 @@ TEST(FlowSampling, NonFiniteAirIsReportedAndIgnored) {
 // must not change by a bit, the other object being far away (no contact)
 // and the test flow pointwise.
 TEST(FlowSampling, AddingAndRemovingAnObjectLeavesAnotherBodysMotion) {
-  GustFlow flow(4.0, 0.5, 1.0);
+  testing::GustFlow flow(4.0, 0.5, 1.0);
   auto run = [&](bool with_other) {
     auto w = MakeWorld();
     std::string err;

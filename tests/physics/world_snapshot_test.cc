@@ -17,7 +17,6 @@ namespace rw::physics {
 namespace {
 
 using testing::Box;
-using testing::GustFlow;
 using testing::kFrame;
 using testing::MakeWorld;
 
@@ -76,7 +75,7 @@ TEST(WorldSnapshot, SnapshotRestoreReplaysBitIdentically) {
 // sampled the air) must give the bits of a replay in the world that saved
 // it, and both must match the uninterrupted run.
 TEST(WorldSnapshot, SnapshotCarriesThePressureGradientState) {
-  GustFlow flow(4.0, 0.5, 1.0);
+  testing::GustFlow flow(4.0, 0.5, 1.0);
   auto make = [](bool pressure_gradient) {
     WorldParams p;
     p.pressure_gradient_force = pressure_gradient;

@@ -1,6 +1,7 @@
-// The object YAML and coefficient-table parsers: defaults, and a clear error
-// naming the object and the field for every kind of bad input.
-#include "rw/physics/object_yaml.h"
+// The object file and coefficient-table loaders (object_config.cc):
+// defaults, and a clear error naming the file, the object and the field for
+// every kind of bad input.
+#include "rw/server/object_config.h"
 
 #include <gtest/gtest.h>
 
@@ -12,14 +13,19 @@
 
 #include "rw/physics/world.h"
 
-namespace rw::physics {
+namespace rw::server {
 namespace {
+
+using physics::ObjectSpec;
+using physics::ShapeKind;
+using physics::World;
+using physics::WorldParams;
 
 constexpr double kPi = std::numbers::pi;
 
 bool Parse(const std::string& text, std::vector<ObjectSpec>* specs, std::string* err,
            const std::string& base_dir = "") {
-  return ParseObjectsYaml(text, "test.yaml", base_dir, specs, err);
+  return ParseObjectConfig(text, "test.yaml", base_dir, specs, err);
 }
 
 // Expects the text to be rejected with a message containing every fragment.
@@ -33,7 +39,7 @@ void ExpectError(const std::string& text, const std::vector<std::string>& fragme
   }
 }
 
-TEST(ObjectYaml, SeparatedFlowSuctionIsReadAndChecked) {
+TEST(ObjectConfig, SeparatedFlowSuctionIsReadAndChecked) {
   std::vector<ObjectSpec> specs;
   std::string err;
   ASSERT_TRUE(Parse(R"(
@@ -60,7 +66,7 @@ TEST(ObjectYaml, SeparatedFlowSuctionIsReadAndChecked) {
               {"sheet", "aero.cp_separated", "[-3, 0]"});
 }
 
-TEST(ObjectYaml, MinimalObjectTakesTheDocumentedDefaults) {
+TEST(ObjectConfig, MinimalObjectTakesTheDocumentedDefaults) {
   std::vector<ObjectSpec> specs;
   std::string err;
   ASSERT_TRUE(Parse(R"(
@@ -79,7 +85,7 @@ TEST(ObjectYaml, MinimalObjectTakesTheDocumentedDefaults) {
   EXPECT_EQ(s.dimensions, Eigen::Vector3d(1.0, 0.5, 0.25));
   EXPECT_EQ(s.mass_kg, 30.0);
   EXPECT_EQ(s.initial_position, Eigen::Vector3d(1, 2, 0.125));
-  // Documented defaults (object_yaml.h).
+  // Documented defaults (object_config.h).
   EXPECT_EQ(s.friction, 0.6);
   EXPECT_EQ(s.restitution, 0.2);
   EXPECT_EQ(s.aero.k1, 2.0);
@@ -93,7 +99,7 @@ TEST(ObjectYaml, MinimalObjectTakesTheDocumentedDefaults) {
   EXPECT_TRUE(s.attached_to.empty());
 }
 
-TEST(ObjectYaml, EveryFieldAndTheObjectsMapForm) {
+TEST(ObjectConfig, EveryFieldAndTheObjectsMapForm) {
   std::vector<ObjectSpec> specs;
   std::string err;
   ASSERT_TRUE(Parse(R"(
@@ -130,7 +136,7 @@ objects:
   EXPECT_EQ(specs[1].attached_to, "aircraft");
 }
 
-TEST(ObjectYaml, BadInputNamesObjectAndField) {
+TEST(ObjectConfig, BadInputNamesObjectAndField) {
   const std::string head = "- object_id: box1\n  shape: BOX\n  mass_kg: 3\n  initial_position: [0, 0, 1]\n";
   // Not a number.
   ExpectError(head + "  dimensions: [1, one, 1]\n", {"test.yaml", "object 0", "'box1'", "dimensions[1]", "number"});
@@ -140,7 +146,7 @@ TEST(ObjectYaml, BadInputNamesObjectAndField) {
   ExpectError("- object_id: s\n  shape: CUBE\n  dimensions: [1, 1, 1]\n  mass_kg: 1\n  initial_position: [0, 0, 1]\n",
               {"'s'", "shape", "CUBE"});
   // Unknown field (a typo).
-  ExpectError(head + "  dimensions: [1, 1, 1]\n  mass: 3\n", {"'box1'", "'mass'", "not a known"});
+  ExpectError(head + "  dimensions: [1, 1, 1]\n  mass: 3\n", {"'box1'", "mass: unknown field"});
   // Missing required field.
   ExpectError("- object_id: m\n  shape: BOX\n  dimensions: [1, 1, 1]\n  initial_position: [0, 0, 1]\n",
               {"'m'", "mass_kg", "required"});
@@ -152,7 +158,7 @@ TEST(ObjectYaml, BadInputNamesObjectAndField) {
               {"'neg'", "mass_kg", "> 0"});
   ExpectError(head + "  dimensions: [1, 0, 1]\n", {"'box1'", "dimensions[1]"});
   // Bad aero block.
-  ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: {k3: 1}\n", {"'box1'", "aero.k3", "not a known"});
+  ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: {k3: 1}\n", {"'box1'", "aero.k3: unknown field"});
   ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: {k2: -1}\n", {"'box1'", "aero.k2", ">= 0"});
   ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: 3\n", {"'box1'", "aero", "map"});
   ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: {table: no_such_file.csv}\n",
@@ -177,7 +183,7 @@ TEST(ObjectYaml, BadInputNamesObjectAndField) {
   std::vector<ObjectSpec> specs;
   std::string err;
   EXPECT_FALSE(Parse("\n\n" + head + "  dimensions: [1, 1, x]\n", &specs, &err));
-  EXPECT_NE(err.find("test.yaml:7"), std::string::npos) << err;
+  EXPECT_NE(err.find("test.yaml:3: object 0 ('box1'): dimensions[2]"), std::string::npos) << err;
 }
 
 TEST(AeroTableFile, ParsesAGridInAnyOrder) {
@@ -215,9 +221,9 @@ TEST(AeroTableFile, RejectsBadTables) {
   EXPECT_NE(err.find("duplicate"), std::string::npos) << err;
 }
 
-TEST(ObjectYaml, TablePathIsRelativeToTheYamlFile) {
+TEST(ObjectConfig, TablePathIsRelativeToTheYamlFile) {
   const std::filesystem::path dir =
-      std::filesystem::path(RW_BINARY_DIR) / "object_yaml_test_tmp";
+      std::filesystem::path(RW_BINARY_DIR) / "object_config_test_tmp";
   std::filesystem::create_directories(dir);
   {
     std::ofstream(dir / "plate.csv") << "alpha_deg,beta_deg,cl,cd,cm\n-180,0,0,1,0\n180,0,0,1,0\n";
@@ -227,20 +233,20 @@ TEST(ObjectYaml, TablePathIsRelativeToTheYamlFile) {
   }
   std::vector<ObjectSpec> specs;
   std::string err;
-  ASSERT_TRUE(LoadObjectsYamlFile((dir / "objs.yaml").string(), &specs, &err)) << err;
+  ASSERT_TRUE(LoadObjectConfig((dir / "objs.yaml").string(), &specs, &err)) << err;
   ASSERT_EQ(specs.size(), 1u);
   ASSERT_NE(specs[0].aero.table, nullptr);
   EXPECT_EQ(specs[0].aero.table->cd.size(), 2u);
-  EXPECT_FALSE(LoadObjectsYamlFile((dir / "missing.yaml").string(), &specs, &err));
+  EXPECT_FALSE(LoadObjectConfig((dir / "missing.yaml").string(), &specs, &err));
   EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
 }
 
-TEST(ObjectYaml, ShippedScenarioFilesLoadIntoAWorld) {
+TEST(ObjectConfig, ShippedScenarioFilesLoadIntoAWorld) {
   for (const char* name : {"boxes_uh60.yaml", "cable_uh60.yaml"}) {
     const std::string path = std::string(RW_SOURCE_DIR) + "/config/scenarios/" + name;
     std::vector<ObjectSpec> specs;
     std::string err;
-    ASSERT_TRUE(LoadObjectsYamlFile(path, &specs, &err)) << err;
+    ASSERT_TRUE(LoadObjectConfig(path, &specs, &err)) << err;
     EXPECT_FALSE(specs.empty());
     std::unique_ptr<World> world = World::Create(WorldParams{}, &err);
     for (const ObjectSpec& s : specs) EXPECT_TRUE(world->AddObject(s, &err).valid()) << err;
@@ -248,4 +254,4 @@ TEST(ObjectYaml, ShippedScenarioFilesLoadIntoAWorld) {
 }
 
 }  // namespace
-}  // namespace rw::physics
+}  // namespace rw::server

@@ -13,7 +13,7 @@
 //   --hub         aircraft reference point (rotor hub, m, site frame)
 //   --deck-height height of the landing surface above the datum (m); default 0
 //   --wind        wind (m/s, site frame); default 0,0,0
-//   --objects     object YAML (physics/include/rw/physics/object_yaml.h);
+//   --objects     object YAML (rw/server/object_config.h);
 //                 cables with `attached_to: aircraft` hang from the hook
 //   --duration    simulated time (s) > 0
 //   --out         output directory (created if missing): poses.csv, cables.csv
@@ -62,11 +62,11 @@
 #include "rw/core/induced_velocity.h"
 #include "rw/core/multipole.h"
 #include "rw/core/wake.h"
-#include "rw/physics/object_yaml.h"
 #include "rw/physics/world.h"
 #include "rw/core/hazard.h"
 #include "rw/server/aircraft_catalog.h"
 #include "rw/server/hazard_config.h"
+#include "rw/server/object_config.h"
 #include "rw/server/physics_config.h"
 
 namespace {
@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
     return BadInput(error);
   }
   std::vector<rw::physics::ObjectSpec> specs;
-  if (!rw::physics::LoadObjectsYamlFile(opt.objects, &specs, &error)) return BadInput(error);
+  if (!rw::server::LoadObjectConfig(opt.objects, &specs, &error)) return BadInput(error);
   for (const rw::physics::ObjectSpec& s : specs) {
     if (!s.attached_to.empty() && s.attached_to != kAircraftId) {
       return BadInput(opt.objects + ": object '" + s.object_id + "': field 'attached_to' must be '" +

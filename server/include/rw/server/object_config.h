@@ -1,7 +1,7 @@
-// Reading object definitions and aerodynamic tables from text: the YAML
-// object list of rotorwash-sim and the daemon's scenario files, and the CSV
-// coefficient table of the tabulated aero option. Every error names the file,
-// the object (index and object_id) and the field. Stateless; thread safe.
+// Object files: the YAML object list of rotorwash-sim and of scenario files,
+// loaded into validated rw::physics::ObjectSpec, and the CSV coefficient
+// table of the tabulated aero option that an object names. Every error names
+// the file, the object (line, index and object_id) and the field.
 //
 // Object YAML: a sequence of maps (or a map whose key `objects` holds that
 // sequence), one per object, with the ICD ObjectSpec field names:
@@ -26,8 +26,10 @@
 // one line per grid node; blank lines and lines starting with '#' are
 // ignored. The nodes must form a complete grid with alpha from -180 to 180
 // deg and beta from -90 to 90 deg (or a single beta value), in any order.
-#ifndef RW_PHYSICS_OBJECT_YAML_H_
-#define RW_PHYSICS_OBJECT_YAML_H_
+//
+// Thread safety: the functions are reentrant (no shared state).
+#ifndef RW_SERVER_OBJECT_CONFIG_H_
+#define RW_SERVER_OBJECT_CONFIG_H_
 
 #include <string>
 #include <vector>
@@ -35,19 +37,20 @@
 #include "rw/core/aero_coefficients.h"
 #include "rw/physics/object_spec.h"
 
-namespace rw::physics {
+namespace rw::server {
 
 // Parses the object YAML in text (source names it in messages; base_dir
 // resolves relative table paths). On success appends validated specs to
 // *specs and returns true; otherwise returns false, sets *error and leaves
 // *specs unchanged.
-bool ParseObjectsYaml(const std::string& text, const std::string& source,
-                      const std::string& base_dir, std::vector<ObjectSpec>* specs,
-                      std::string* error);
+bool ParseObjectConfig(const std::string& text, const std::string& source,
+                       const std::string& base_dir, std::vector<physics::ObjectSpec>* specs,
+                       std::string* error);
 
-// Reads and parses an object YAML file (see ParseObjectsYaml).
-bool LoadObjectsYamlFile(const std::string& path, std::vector<ObjectSpec>* specs,
-                         std::string* error);
+// Reads and parses an object YAML file (see ParseObjectConfig); table paths
+// are relative to the file's directory.
+bool LoadObjectConfig(const std::string& path, std::vector<physics::ObjectSpec>* specs,
+                      std::string* error);
 
 // Parses a coefficient table in CSV text (source names it in messages).
 // On success fills *table (validated) and returns true; otherwise sets *error.
@@ -57,6 +60,6 @@ bool ParseAeroTable(const std::string& text, const std::string& source, core::Ae
 // Reads and parses a coefficient table file (see ParseAeroTable).
 bool LoadAeroTableFile(const std::string& path, core::AeroTable* table, std::string* error);
 
-}  // namespace rw::physics
+}  // namespace rw::server
 
-#endif  // RW_PHYSICS_OBJECT_YAML_H_
+#endif  // RW_SERVER_OBJECT_CONFIG_H_
