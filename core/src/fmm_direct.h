@@ -1,6 +1,6 @@
 // Chunked, parallel direct sums over the vectorized kernels of
 // fmm_kernels.h: the body of AddInducedVelocityDirect (double precision) and
-// of the single-precision fast paths declared in rw/core/multipole.h.
+// of the single-precision reference sums declared in rw/core/fmm_reference.h.
 // Private to rw_core. Thread safe: scratch buffers are thread_local and grow
 // only (no allocation once they reached the largest source count).
 #ifndef RW_CORE_SRC_FMM_DIRECT_H_

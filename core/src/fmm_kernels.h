@@ -1,5 +1,5 @@
 // The vectorized near-field kernels shared by the direct sum (biot_savart.cc)
-// and the multipole evaluator (multipole.cc): straight vortex segments with a
+// and the multipole evaluator (fmm_leaf_phase.cc): straight vortex segments with a
 // viscous core, and singular vector particles. Targets sit in SIMD lanes and
 // the sources are broadcast one at a time, so every target's sum runs over the
 // sources in their stored order: the result of a target does not depend on

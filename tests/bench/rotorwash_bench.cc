@@ -25,6 +25,7 @@
 #include "support/uh60a.h"
 #include "rw/core/aircraft_type.h"
 #include "rw/core/biot_savart.h"
+#include "rw/core/fmm_reference.h"
 #include "rw/core/hazard.h"
 #include "rw/core/multipole.h"
 #include "rw/core/wake.h"

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "rw/core/induced_velocity.h"
-#include "rw/core/multipole.h"
+#include "rw/core/fmm_reference.h"
 #include "support/test_parallel.h"
 
 namespace rw::core {

@@ -1,4 +1,4 @@
-// Tests of the hierarchical multipole evaluator (core/src/multipole.cc)
+// Tests of the hierarchical multipole evaluator (core/src/fmm_*.cc)
 // against the exact direct sum: the achieved relative L2 error must be what
 // was requested, on wake-like and random configurations, with targets inside
 // vortex cores and within 1 cm of the ground plane; results bit-identical for
@@ -22,6 +22,7 @@
 #include <Eigen/Geometry>
 
 #include "rw/core/biot_savart.h"
+#include "rw/core/fmm_reference.h"
 #include "support/norms.h"
 #include "support/test_parallel.h"
 

@@ -1,19 +1,21 @@
 // The hierarchical multipole evaluator of induced velocity: a kd-tree over the
-// sources (straight vortex segments with a viscous core, or vector particles)
-// and one over the targets, a dual-tree traversal, Cartesian Taylor
-// multipole/local expansions of the vector potential psi = (1/4 pi) sum
-// alpha / r (u = curl psi) of order p chosen from the requested relative
-// error for the far field, and the exact vectorized kernel (with core) for the
-// near field. Direct summation is picked automatically when N M is small.
+// sources (straight vortex segments with a viscous core) and one over the
+// targets, a dual-tree traversal, Cartesian Taylor multipole/local
+// expansions of the vector potential psi = (1/4 pi) sum alpha / r
+// (u = curl psi) of order p chosen from the requested relative error for
+// the far field, and the exact vectorized kernel (with core) for the near
+// field. Direct summation is picked automatically when N M is small.
 //
 // A segment enters the far field through its exact moments (Gauss-Legendre
 // points along it); a source cell is far from a target cell only if the
 // multipole acceptance criterion (R_t + R_s) < theta d holds (theta = 0.5,
 // or 0.6 with one order more where that meets the request for less work,
-// e.g. 1e-3 with leaves of >= 16 items) and the gap between them exceeds the distance at which the core factor
-// differs from 1 by less than the requested error (so cores never enter an
-// expansion); below 5e-5 the target cell must also clear the core cylinder
-// about every segment's line (the kernel's h is the distance to the line).
+// e.g. 1e-3 with leaves of >= 16 items) and the gap between them exceeds
+// the distance at which the core factor differs from 1 by less than the
+// requested error (so cores never enter an expansion); below 5e-5, and with
+// leaves of fewer than 16 items, the target cell must also clear the core
+// cylinder about every segment's line (the kernel's h is the distance to
+// the line).
 // Moments are computed only for the source cells some translation reads
 // (after the traversal), and a leaf no far field reaches skips its L2P.
 // Optionally (piece_length_leaf_radii) long segments are first cut into
@@ -24,6 +26,8 @@
 // injected ParallelFor, so results are bit-identical for any thread count.
 // After a warm-up call with the largest sizes, Evaluate does not allocate.
 // An evaluator keeps scratch state: not thread safe (one per thread).
+// The particle evaluator and the single-precision direct sums the tests and
+// the benchmark compare against are in rw/core/fmm_reference.h.
 #ifndef RW_CORE_MULTIPOLE_H_
 #define RW_CORE_MULTIPOLE_H_
 
@@ -68,16 +72,18 @@ struct MultipoleOptions {
   // pieces lie on the segment's line and the core factor depends on the
   // distance to that line, so their kernels add up to the segment's); it
   // makes the source cells of long, stretched wake segments compact enough
-  // for the far field. Measured (4,000 wake elements at 1e5 field points,
-  // 1e-4): 4 halves the field time (near pairs 260M -> 64M); on the seed
-  // grid it cuts nothing. The error promise is tested for 0.25 .. 1.5 (and 0).
+  // for the far field, so fewer source-target pairs are summed exactly
+  // (MultipoleStats::near_interactions). The benchmark's field evaluations
+  // use 4 (tests/bench/). The error promise is tested for 0.25 .. 1.5 (and
+  // 0).
   double piece_length_leaf_radii = 0.0;
   // Use direct summation when sources x targets <= direct_max_interactions.
   bool auto_direct = true;
   // Interaction count (sources x targets) up to which the direct sum is
-  // used (>= 0). Measured on this project's 2-core AVX-512 machine with wake
-  // geometries at 1e-4: direct 4.0 ms vs tree 4.5 ms at 800 x 1e4, direct
-  // 16 ms vs tree 9 ms at 3200 x 1e4; the crossover is near 1e7.
+  // used (>= 0). The default is where the direct sum and the tree take about
+  // the same time on wake geometries at 1e-4; tests/bench/ times both sides
+  // of it and reports which path each case took. EvaluatePrepared, whose
+  // target tree is already built, uses a quarter of it.
   double direct_max_interactions = 1.0e7;
   // The parallel-for that runs the fixed chunks (the caller owns the threads).
   ParallelFor parallel_for = SerialFor;
@@ -140,56 +146,6 @@ class MultipoleEvaluator final : public InducedVelocityEvaluator {
  private:
   std::unique_ptr<fmm::Engine> engine_;
 };
-
-// The multipole evaluator for singular vector particles:
-// u(x) = (1/4 pi) sum_i alpha_i x (x - y_i) / |x - y_i|^3.
-class ParticleMultipoleEvaluator final {
- public:
-  // Returns an evaluator, or nullptr with *error set if options are invalid.
-  static std::unique_ptr<ParticleMultipoleEvaluator> Create(const MultipoleOptions& options,
-                                                            std::string* error);
-  // REQUIRES: ValidateMultipoleOptions(options) is empty (asserted).
-  explicit ParticleMultipoleEvaluator(const MultipoleOptions& options = {});
-  ~ParticleMultipoleEvaluator();
-  ParticleMultipoleEvaluator(const ParticleMultipoleEvaluator&) = delete;
-  ParticleMultipoleEvaluator& operator=(const ParticleMultipoleEvaluator&) = delete;
-
-  // Writes to velocities.col(j) (m/s) the velocity induced at targets.col(j)
-  // (m) by particles at positions (m) with strengths alpha (m^3/s). A
-  // particle at a target contributes nothing there.
-  // REQUIRES: positions.cols() == strengths.cols(),
-  // velocities.cols() == targets.cols(), finite coordinates.
-  void Evaluate(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
-                const Eigen::Ref<const Eigen::Matrix3Xd>& strengths,
-                const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
-                Eigen::Ref<Eigen::Matrix3Xd> velocities);
-
-  // Returns the counters of the last evaluation.
-  const MultipoleStats& stats() const;
-
- private:
-  std::unique_ptr<fmm::Engine> engine_;
-};
-
-// Adds to velocities.col(j) (m/s) the velocity induced at targets.col(j) (m)
-// by every segment, by direct summation with the single-precision kernel
-// (relative error about 1e-6; about twice the speed of the double
-// AddInducedVelocityDirect). Same chunking and determinism.
-// REQUIRES: velocities.cols() == targets.cols().
-void AddInducedVelocityDirectSingle(const SegmentSet& sources, CoreModel model,
-                                    const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
-                                    Eigen::Ref<Eigen::Matrix3Xd> velocities,
-                                    const ParallelFor& parallel_for = SerialFor);
-
-// Adds to velocities.col(j) (m/s) the singular particle velocity
-// (1/4 pi) sum alpha x r / |r|^3 at targets.col(j) (m), by direct summation in
-// double (single = false) or single precision.
-// REQUIRES: positions.cols() == strengths.cols(), velocities.cols() == targets.cols().
-void AddParticleVelocityDirect(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
-                               const Eigen::Ref<const Eigen::Matrix3Xd>& strengths,
-                               const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
-                               Eigen::Ref<Eigen::Matrix3Xd> velocities, bool single = false,
-                               const ParallelFor& parallel_for = SerialFor);
 
 }  // namespace rw::core
 

@@ -1,0 +1,100 @@
+#include "rw/core/multipole.h"
+
+#include <cassert>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "fmm_direct.h"
+#include "fmm_engine.h"
+
+namespace rw::core {
+
+std::string ValidateMultipoleOptions(const MultipoleOptions& o) {
+  std::ostringstream err;
+  if (!(o.relative_error >= 1e-8 && o.relative_error <= 1e-1)) {
+    err << "multipole relative_error " << o.relative_error << " is outside [1e-8, 1e-1]";
+  } else if (o.order < 0 || o.order > fmm::kMaxOrder) {
+    err << "multipole order " << o.order << " is outside [0, " << fmm::kMaxOrder << "]";
+  } else if (o.source_leaf_size < 1) {
+    err << "multipole source_leaf_size " << o.source_leaf_size << " must be >= 1";
+  } else if (o.target_leaf_size < 1) {
+    err << "multipole target_leaf_size " << o.target_leaf_size << " must be >= 1";
+  } else if (!(o.piece_length_leaf_radii >= 0.0 && std::isfinite(o.piece_length_leaf_radii))) {
+    err << "multipole piece_length_leaf_radii " << o.piece_length_leaf_radii
+        << " must be finite and >= 0";
+  } else if (!(o.direct_max_interactions >= 0.0)) {
+    err << "multipole direct_max_interactions " << o.direct_max_interactions << " must be >= 0";
+  } else if (!o.parallel_for) {
+    err << "multipole parallel_for is empty";
+  }
+  return err.str();
+}
+
+std::unique_ptr<MultipoleEvaluator> MultipoleEvaluator::Create(const MultipoleOptions& options,
+                                                               std::string* error) {
+  const std::string msg = ValidateMultipoleOptions(options);
+  if (!msg.empty()) {
+    if (error != nullptr) *error = msg;
+    return nullptr;
+  }
+  return std::make_unique<MultipoleEvaluator>(options);
+}
+
+MultipoleEvaluator::MultipoleEvaluator(const MultipoleOptions& options)
+    : engine_(std::make_unique<fmm::Engine>(options, fmm::Kind::kSegments)) {
+  assert(ValidateMultipoleOptions(options).empty());
+}
+
+MultipoleEvaluator::~MultipoleEvaluator() = default;
+
+void MultipoleEvaluator::Evaluate(const SegmentSet& sources, CoreModel model,
+                                  const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                                  Eigen::Ref<Eigen::Matrix3Xd> velocities) {
+  assert(velocities.cols() == targets.cols());
+  // The direct path reads the columns as packed xyz triples.
+  assert(targets.outerStride() == 3 && velocities.outerStride() == 3);
+  fmm::Engine& e = *engine_;
+  if (e.UseDirect(sources.size(), static_cast<double>(targets.cols()))) {
+    velocities.setZero();
+    fmm::DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
+                        velocities.data(), e.single(), e.options().parallel_for);
+    e.mutable_stats().used_direct = true;
+    e.mutable_stats().tree_sources = 0;
+    e.mutable_stats().piece_length_m = 0.0;
+    return;
+  }
+  e.PrepareTargets(targets);
+  e.SetSegments(sources, model);
+  e.Run(velocities.data());
+}
+
+void MultipoleEvaluator::PrepareTargets(const Eigen::Ref<const Eigen::Matrix3Xd>& targets) {
+  engine_->PrepareTargets(targets);
+}
+
+void MultipoleEvaluator::EvaluatePrepared(const SegmentSet& sources, CoreModel model,
+                                          Eigen::Ref<Eigen::Matrix3Xd> velocities) {
+  fmm::Engine& e = *engine_;
+  assert(e.prepared() && velocities.cols() == e.target_count());
+  assert(velocities.outerStride() == 3);
+  // With the target tree already built the tree pays from a quarter of the
+  // crossover on (measured: 3.5 ms tree vs 4.0 ms direct at 800 x 1e4).
+  if (e.UseDirect(4.0 * sources.size(), static_cast<double>(e.target_count()))) {
+    velocities.setZero();
+    fmm::DirectSegments(sources, model, e.target_points(), e.target_count(), velocities.data(),
+                        e.single(), e.options().parallel_for);
+    e.mutable_stats().used_direct = true;
+    e.mutable_stats().tree_sources = 0;
+    e.mutable_stats().piece_length_m = 0.0;
+    return;
+  }
+  e.SetSegments(sources, model);
+  e.Run(velocities.data());
+}
+
+const MultipoleStats& MultipoleEvaluator::stats() const { return engine_->stats(); }
+const MultipoleOptions& MultipoleEvaluator::options() const { return engine_->options(); }
+
+}  // namespace rw::core

@@ -1,0 +1,45 @@
+// The kd-tree of the multipole method, over the sources (segments,
+// particles) or the targets: each item has a key point, which the splits
+// sort, and an extent (two points), which bounds the cells. Splits at the
+// median (or a multiple of split_align near it) of the keys' longest extent,
+// ties broken by item index, so the tree depends only on the inputs.
+// Private to rw_core; not thread safe (Build writes the tree).
+#ifndef RW_CORE_SRC_FMM_TREE_H_
+#define RW_CORE_SRC_FMM_TREE_H_
+
+#include <vector>
+
+namespace rw::core::fmm {
+
+// A cell of a Tree: its geometry and its range of sorted items.
+struct Cell {
+  double c[3];      // Centre (m).
+  double r;         // Radius of a sphere about c holding all its items (m).
+  double rc_max;    // Largest core radius of its segments (m).
+  double lo[3], hi[3];  // Bounding box of its items' extents (m).
+  int begin, end;   // Range of sorted items.
+  int child[2];     // Children, -1 for a leaf.
+};
+
+// A kd-tree over items with a key point and an extent (two points whose
+// segment contains the item).
+struct Tree {
+  std::vector<Cell> cells;
+  std::vector<int> leaves;
+  std::vector<int> perm;    // Sorted position -> item.
+  std::vector<double> key;  // 3 per item (m).
+  std::vector<double> ext;  // 6 per item: both extent points (m).
+  std::vector<double> rc;   // Core radius per item (m), or empty.
+  int leaf_size = 32;
+  int split_align = 1;  // Split sizes rounded to a multiple of this (1: median).
+
+  // Builds the tree over items 0 .. n - 1 from key, ext and rc.
+  void Build(int n);
+  // Appends the cell of the sorted items [b, e) and its subtree (pre-order);
+  // returns its id.
+  int BuildRange(int b, int e);
+};
+
+}  // namespace rw::core::fmm
+
+#endif  // RW_CORE_SRC_FMM_TREE_H_
