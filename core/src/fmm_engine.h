@@ -12,6 +12,8 @@
 #define RW_CORE_SRC_FMM_ENGINE_H_
 
 #include <Eigen/Core>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "fmm_accuracy.h"
@@ -55,7 +57,6 @@ class Engine {
 
   const MultipoleOptions& options() const { return options_; }
   const MultipoleStats& stats() const { return stats_; }
-  MultipoleStats& mutable_stats() { return stats_; }
   bool single() const { return single_; }
   bool prepared() const { return prepared_; }
   int target_count() const { return m_; }
@@ -64,6 +65,12 @@ class Engine {
 
   bool UseDirect(double sources, double targets) const {
     return options_.auto_direct && sources * targets <= options_.direct_max_interactions;
+  }
+  // Records in the counters that the last call used the direct sum.
+  void MarkDirect() {
+    stats_.used_direct = true;
+    stats_.tree_sources = 0;
+    stats_.piece_length_m = 0.0;
   }
 
   // Builds and keeps the target tree of targets (m, site frame), their
@@ -171,6 +178,18 @@ class Engine {
   std::vector<int> level_cursor_;   // Scratch of PrepareTargets.
   Lists m2l_, p2p_;
 };
+
+// Returns a new evaluator E for options, or nullptr with *error set (if
+// error is not null) if they are invalid.
+template <class E>
+std::unique_ptr<E> CreateEvaluator(const MultipoleOptions& options, std::string* error) {
+  const std::string msg = ValidateMultipoleOptions(options);
+  if (!msg.empty()) {
+    if (error != nullptr) *error = msg;
+    return nullptr;
+  }
+  return std::make_unique<E>(options);
+}
 
 }  // namespace rw::core::fmm
 

@@ -34,12 +34,7 @@ std::string ValidateMultipoleOptions(const MultipoleOptions& o) {
 
 std::unique_ptr<MultipoleEvaluator> MultipoleEvaluator::Create(const MultipoleOptions& options,
                                                                std::string* error) {
-  const std::string msg = ValidateMultipoleOptions(options);
-  if (!msg.empty()) {
-    if (error != nullptr) *error = msg;
-    return nullptr;
-  }
-  return std::make_unique<MultipoleEvaluator>(options);
+  return fmm::CreateEvaluator<MultipoleEvaluator>(options, error);
 }
 
 MultipoleEvaluator::MultipoleEvaluator(const MultipoleOptions& options)
@@ -60,9 +55,7 @@ void MultipoleEvaluator::Evaluate(const SegmentSet& sources, CoreModel model,
     velocities.setZero();
     fmm::DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
                         velocities.data(), e.single(), e.options().parallel_for);
-    e.mutable_stats().used_direct = true;
-    e.mutable_stats().tree_sources = 0;
-    e.mutable_stats().piece_length_m = 0.0;
+    e.MarkDirect();
     return;
   }
   e.PrepareTargets(targets);
@@ -85,9 +78,7 @@ void MultipoleEvaluator::EvaluatePrepared(const SegmentSet& sources, CoreModel m
     velocities.setZero();
     fmm::DirectSegments(sources, model, e.target_points(), e.target_count(), velocities.data(),
                         e.single(), e.options().parallel_for);
-    e.mutable_stats().used_direct = true;
-    e.mutable_stats().tree_sources = 0;
-    e.mutable_stats().piece_length_m = 0.0;
+    e.MarkDirect();
     return;
   }
   e.SetSegments(sources, model);

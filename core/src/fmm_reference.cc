@@ -11,12 +11,7 @@ namespace rw::core {
 
 std::unique_ptr<ParticleMultipoleEvaluator> ParticleMultipoleEvaluator::Create(
     const MultipoleOptions& options, std::string* error) {
-  const std::string msg = ValidateMultipoleOptions(options);
-  if (!msg.empty()) {
-    if (error != nullptr) *error = msg;
-    return nullptr;
-  }
-  return std::make_unique<ParticleMultipoleEvaluator>(options);
+  return fmm::CreateEvaluator<ParticleMultipoleEvaluator>(options, error);
 }
 
 ParticleMultipoleEvaluator::ParticleMultipoleEvaluator(const MultipoleOptions& options)
@@ -37,9 +32,7 @@ void ParticleMultipoleEvaluator::Evaluate(const Eigen::Ref<const Eigen::Matrix3X
     velocities.setZero();
     fmm::DirectParticles(positions, strengths, targets.data(), static_cast<int>(targets.cols()),
                          velocities.data(), e.single(), e.options().parallel_for);
-    e.mutable_stats().used_direct = true;
-    e.mutable_stats().tree_sources = 0;
-    e.mutable_stats().piece_length_m = 0.0;
+    e.MarkDirect();
     return;
   }
   e.PrepareTargets(targets);
