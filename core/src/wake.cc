@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "rw/core/biot_savart.h"
+#include "wake_internal.h"
 
 namespace rw::core {
 namespace {
@@ -128,42 +129,68 @@ WakeInputs WakeModel::DefaultInputs() const {
 }
 
 std::unique_ptr<WakeState> WakeModel::NewState() const {
-  std::unique_ptr<WakeState> s(new WakeState());
-  s->filament_count_ = filament_count();
-  s->stride_ = segments_per_filament_ + 1;
-  const int slots = s->filament_count_ * s->stride_;
-  s->nodes_.setZero(3, slots);
-  s->birth_gamma_.setZero(slots);
-  s->age_.setZero(slots);
-  s->decay_.setOnes(slots);
-  s->ref_radius_.setZero(slots);
-  s->origin_.setZero(3, slots);
-  s->vel_.setZero(3, slots);
-  s->vel_pred_.setZero(3, slots);
-  s->pos_pred_.setZero(3, slots);
+  std::unique_ptr<WakeState> state(new WakeState());
+  internal::WakeData& s = *state->data_;
+  s.filament_count = filament_count();
+  s.stride = segments_per_filament_ + 1;
+  const int slots = s.filament_count * s.stride;
+  s.nodes.setZero(3, slots);
+  s.birth_gamma.setZero(slots);
+  s.age.setZero(slots);
+  s.decay.setOnes(slots);
+  s.ref_radius.setZero(slots);
+  s.origin.setZero(3, slots);
+  s.vel.setZero(3, slots);
+  s.vel_pred.setZero(3, slots);
+  s.pos_pred.setZero(3, slots);
   // Frame steps also evaluate up to K - 1 young markers per filament.
   const int k = params_.release_steps_per_convection_step;
-  const int young = k > 1 ? s->filament_count_ * k : 0;
-  s->free_pts_.setZero(3, slots + young);
-  s->free_vel_.setZero(3, slots + young);
-  s->tips_.setZero(3, s->filament_count_);
-  s->young_release_.setZero(3, young);
-  s->young_origin_.setZero(3, young);
-  s->young_vel0_.setZero(3, young);
-  s->young_nodes_.setZero(3, young);
-  s->stage_nodes_.setZero(3, k > 1 ? slots : 0);
+  const int young = k > 1 ? s.filament_count * k : 0;
+  s.free_pts.setZero(3, slots + young);
+  s.free_vel.setZero(3, slots + young);
+  s.tips.setZero(3, s.filament_count);
+  s.young_release.setZero(3, young);
+  s.young_origin.setZero(3, young);
+  s.young_vel0.setZero(3, young);
+  s.young_nodes.setZero(3, young);
+  s.stage_nodes.setZero(3, k > 1 ? slots : 0);
   const int bound = params_.root_trailer ? filament_count() : 0;
-  s->segments_.Reserve(2 * (filament_count() * (segments_per_filament_ + 1) + bound));
-  s->azimuth_.assign(rotors_.size(), 0.0);
-  s->gamma_bound_.assign(rotors_.size(), 0.0);
-  s->omega_.assign(rotors_.size(), 0.0);
-  s->poses_.assign(aircraft_.size(), AircraftPose{});
-  return s;
+  s.segments.Reserve(2 * (filament_count() * (segments_per_filament_ + 1) + bound));
+  s.azimuth.assign(rotors_.size(), 0.0);
+  s.gamma_bound.assign(rotors_.size(), 0.0);
+  s.omega.assign(rotors_.size(), 0.0);
+  s.poses.assign(aircraft_.size(), AircraftPose{});
+  return state;
 }
 
+WakeState::WakeState() : data_(std::make_unique<internal::WakeData>()) {}
+WakeState::WakeState(const WakeState& other)
+    : data_(std::make_unique<internal::WakeData>(*other.data_)) {}
+WakeState& WakeState::operator=(const WakeState& other) {
+  if (this != &other) *data_ = *other.data_;
+  return *this;
+}
+WakeState::~WakeState() = default;
 
-// Internals with access to WakeState's private arrays.
-struct WakeAccess {
+double WakeState::time_s() const { return data_->time_s; }
+long long WakeState::steps() const { return data_->steps; }
+int WakeState::live_segments_per_filament() const { return data_->live; }
+int WakeState::segment_count() const { return data_->live * data_->filament_count; }
+Eigen::Vector3d WakeState::Node(int f, int k) const { return data_->nodes.col(data_->Slot(f, k)); }
+double WakeState::NodeAge(int f, int k) const { return data_->age[data_->Slot(f, k)]; }
+double WakeState::azimuth(int r) const { return data_->azimuth[r]; }
+double WakeState::bound_circulation(int r) const { return data_->gamma_bound[r]; }
+long long WakeState::nonfinite_nodes() const { return data_->nonfinite_nodes; }
+long long WakeState::cut_segments() const { return data_->cut_segments; }
+const WakeEnvironment& WakeState::environment() const { return data_->env; }
+
+namespace {
+
+using internal::WakeData;
+
+// The wake's step and segment building over its data (static functions in
+// a struct, so that they may call each other in any order).
+struct WakeOps {
   // Sign of a filament's circulation along node k -> k+1: the bound vortex of
   // a blade turning counter-clockwise about its thrust axis points root to
   // tip (Kutta-Joukowski, lift along the thrust axis), and by Helmholtz the
@@ -195,30 +222,30 @@ struct WakeAccess {
     return rw::core::CoreRadius(m.rotors()[rotor].initial_core_radius_m, delta, nu, age);
   }
 
-  static void Segment(const WakeModel& m, const WakeState& s, int f, int k, double* gamma,
+  static void Segment(const WakeModel& m, const WakeData& s, int f, int k, double* gamma,
                       double* rc) {
     const int slot = s.Slot(f, k);
     const int slot1 = s.Slot(f, k + 1);
-    const double g0 = s.birth_gamma_[slot];
-    const double age = 0.5 * (s.age_[slot] + s.age_[slot1]);
-    *gamma = Sign(m, f) * g0 * s.decay_[slot] * Fade(m, k);
+    const double g0 = s.birth_gamma[slot];
+    const double age = 0.5 * (s.age[slot] + s.age[slot1]);
+    *gamma = Sign(m, f) * g0 * s.decay[slot] * Fade(m, k);
     *rc = CoreRadius(m, m.filaments()[f].rotor, g0, age);
   }
 
   // Position of a point at radius fraction x of blade b of rotor r.
-  static Eigen::Vector3d BladePoint(const WakeModel& m, const WakeState& s, int r, int b,
+  static Eigen::Vector3d BladePoint(const WakeModel& m, const WakeData& s, int r, int b,
                                     double x) {
     const WakeModel::Rotor& rot = m.rotors()[r];
-    const AircraftPose& pose = s.poses_[rot.aircraft];
+    const AircraftPose& pose = s.poses[rot.aircraft];
     Eigen::Vector3d e1, e2, e3;
     DiskAxes(pose.orientation, rot.spec->shaft_axis, &e1, &e2, &e3);
     const Eigen::Vector3d hub = pose.position + pose.orientation * rot.spec->hub_offset_m;
-    const double psi = s.azimuth_[r] + 2.0 * kPi * b / rot.spec->blade_count;
+    const double psi = s.azimuth[r] + 2.0 * kPi * b / rot.spec->blade_count;
     return hub + x * rot.spec->radius_m * (std::cos(psi) * e1 + std::sin(psi) * e2);
   }
 
   // Node 0 of filament f: the blade tip, or the root cut-out for root trailers.
-  static Eigen::Vector3d ReleasePoint(const WakeModel& m, const WakeState& s, int f) {
+  static Eigen::Vector3d ReleasePoint(const WakeModel& m, const WakeData& s, int f) {
     const WakeModel::Filament& fil = m.filaments()[f];
     const double x = fil.root ? m.rotors()[fil.rotor].spec->root_cutout : 1.0;
     return BladePoint(m, s, fil.rotor, fil.blade, x);
@@ -230,12 +257,12 @@ struct WakeAccess {
   // circulation (cut or silenced: ~10 % of a 50-turn ground-effect wake),
   // which induce nothing; the fine-step wake keeps them, so that its results
   // stay bit for bit those of earlier versions.
-  static void Emit(const WakeModel& m, const WakeState& s, const Eigen::Vector3d& a,
+  static void Emit(const WakeModel& m, const WakeData& s, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b, double g, double rc, SegmentSet* out) {
     if (g == 0.0 && m.params().release_steps_per_convection_step > 1) return;
     out->Push(a, b, g, rc);
     if (m.params().ground_plane) {
-      const double h2 = 2.0 * s.env_.deck_height_m;
+      const double h2 = 2.0 * s.env.deck_height_m;
       out->Push(Eigen::Vector3d(a.x(), a.y(), h2 - a.z()), Eigen::Vector3d(b.x(), b.y(), h2 - b.z()),
                 -g, rc);
     }
@@ -245,18 +272,18 @@ struct WakeAccess {
   // layout as the state's nodes). If new_tips is given (one column per
   // filament), each filament is extended by a segment from new_tips.col(f) to
   // its node 0: the blade has moved on while node 0 was convected.
-  static void Build(const WakeModel& m, const WakeState& s, const Eigen::Matrix3Xd& pos,
+  static void Build(const WakeModel& m, const WakeData& s, const Eigen::Matrix3Xd& pos,
                     const Eigen::Matrix3Xd* new_tips, SegmentSet* out) {
     out->Clear();
-    const int nf = s.filament_count_;
+    const int nf = s.filament_count;
     for (int f = 0; f < nf; ++f) {
       const int rotor = m.filaments()[f].rotor;
-      const double gb = s.gamma_bound_[rotor];
+      const double gb = s.gamma_bound[rotor];
       const double rc0 = m.rotors()[rotor].initial_core_radius_m;
       if (new_tips != nullptr) {
         Emit(m, s, new_tips->col(f), pos.col(s.Slot(f, 0)), Sign(m, f) * gb, rc0, out);
       }
-      for (int k = 0; k < s.live_; ++k) {
+      for (int k = 0; k < s.live; ++k) {
         double g, rc;
         Segment(m, s, f, k, &g, &rc);
         Emit(m, s, pos.col(s.Slot(f, k)), pos.col(s.Slot(f, k + 1)), g, rc, out);
@@ -271,22 +298,22 @@ struct WakeAccess {
   }
 
   // Velocity (freestream + induced) at every live node of pos into vel.
-  static void NodeVelocities(const WakeModel& m, WakeState& s, const Eigen::Matrix3Xd& pos,
+  static void NodeVelocities(const WakeModel& m, WakeData& s, const Eigen::Matrix3Xd& pos,
                              InducedVelocityEvaluator& ev, Eigen::Matrix3Xd* vel) {
-    const int nf = s.filament_count_;
-    const int per = s.live_ + 1;
+    const int nf = s.filament_count;
+    const int per = s.live + 1;
     const int n = nf * per;
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < per; ++k) s.free_pts_.col(f * per + k) = pos.col(s.Slot(f, k));
-    ev.Evaluate(s.segments_, m.params().core_model, s.free_pts_.leftCols(n),
-                s.free_vel_.leftCols(n));
-    const Eigen::Vector3d u_inf = s.env_.Freestream();
+      for (int k = 0; k < per; ++k) s.free_pts.col(f * per + k) = pos.col(s.Slot(f, k));
+    ev.Evaluate(s.segments, m.params().core_model, s.free_pts.leftCols(n),
+                s.free_vel.leftCols(n));
+    const Eigen::Vector3d u_inf = s.env.Freestream();
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < per; ++k)
-        vel->col(s.Slot(f, k)) = s.free_vel_.col(f * per + k) + u_inf;
+        vel->col(s.Slot(f, k)) = s.free_vel.col(f * per + k) + u_inf;
   }
 
-  static void ClampAbovePlane(const WakeModel& m, const WakeState& s, Eigen::Matrix3Xd* pos,
+  static void ClampAbovePlane(const WakeModel& m, const WakeData& s, Eigen::Matrix3Xd* pos,
                               int f, int k) {
     pos->col(s.Slot(f, k)) = Lifted(m, s, pos->col(s.Slot(f, k)));
   }
@@ -294,25 +321,25 @@ struct WakeAccess {
   // Starts a step at t_rel (s, relative to the inputs' time): aircraft
   // poses, rotor speeds and bound circulations from the inputs, and node 0 of
   // every filament on its blade.
-  static void BeginStep(const WakeModel& m, const WakeInputs& in, WakeState& s, double t_rel) {
-    for (std::size_t a = 0; a < s.poses_.size(); ++a) s.poses_[a] = Advance(in.aircraft[a], t_rel);
+  static void BeginStep(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_rel) {
+    for (std::size_t a = 0; a < s.poses.size(); ++a) s.poses[a] = Advance(in.aircraft[a], t_rel);
     for (int r = 0; r < m.rotor_count(); ++r) {
       const RotorSpec& spec = *m.rotors()[r].spec;
-      s.omega_[r] = in.rotor_speed_rad_s[r];
-      s.gamma_bound_[r] = BoundCirculation(in.thrust_n[r], s.env_.air_density_kg_m3,
-                                           spec.blade_count, s.omega_[r], spec.radius_m);
+      s.omega[r] = in.rotor_speed_rad_s[r];
+      s.gamma_bound[r] = BoundCirculation(in.thrust_n[r], s.env.air_density_kg_m3,
+                                           spec.blade_count, s.omega[r], spec.radius_m);
     }
-    for (int f = 0; f < s.filament_count_; ++f) s.nodes_.col(s.Slot(f, 0)) = ReleasePoint(m, s, f);
+    for (int f = 0; f < s.filament_count; ++f) s.nodes.col(s.Slot(f, 0)) = ReleasePoint(m, s, f);
   }
 
   // Moves the aircraft to t_rel (s, relative to the inputs' time) and turns
   // every rotor on by its speed times dt (s).
-  static void AdvanceBlades(const WakeModel& m, const WakeInputs& in, WakeState& s, double t_rel,
+  static void AdvanceBlades(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_rel,
                             double dt) {
-    for (std::size_t a = 0; a < s.poses_.size(); ++a) s.poses_[a] = Advance(in.aircraft[a], t_rel);
+    for (std::size_t a = 0; a < s.poses.size(); ++a) s.poses[a] = Advance(in.aircraft[a], t_rel);
     for (int r = 0; r < m.rotor_count(); ++r) {
       const double sense = m.rotors()[r].spec->rotation_sense >= 0 ? 1.0 : -1.0;
-      s.azimuth_[r] = std::remainder(s.azimuth_[r] + sense * s.omega_[r] * dt, 2.0 * kPi);
+      s.azimuth[r] = std::remainder(s.azimuth[r] + sense * s.omega[r] * dt, 2.0 * kPi);
     }
   }
 
@@ -320,68 +347,68 @@ struct WakeAccess {
   // next: stores it (or, on numerical trouble, keeps the node, silences its
   // two segments and counts it for the caller to report; the step goes on),
   // keeps it above the plane and ages it.
-  static void CommitNode(const WakeModel& m, WakeState& s, int f, int k,
+  static void CommitNode(const WakeModel& m, WakeData& s, int f, int k,
                          const Eigen::Vector3d& next, double dt) {
     const int sl = s.Slot(f, k);
     if (next.allFinite()) {
-      s.nodes_.col(sl) = next;
+      s.nodes.col(sl) = next;
     } else {
-      ++s.nonfinite_nodes_;
-      s.decay_[sl] = 0.0;
-      if (k > 0) s.decay_[s.Slot(f, k - 1)] = 0.0;
+      ++s.nonfinite_nodes;
+      s.decay[sl] = 0.0;
+      if (k > 0) s.decay[s.Slot(f, k - 1)] = 0.0;
     }
-    ClampAbovePlane(m, s, &s.nodes_, f, k);
-    s.age_[sl] += dt;
+    ClampAbovePlane(m, s, &s.nodes, f, k);
+    s.age[sl] += dt;
   }
 
   // One wake step of dt: Heun's predictor-corrector (second order) on every
   // free node, with the blades moved to t + dt for the corrector's geometry.
-  static void StepOnce(const WakeModel& m, const WakeInputs& in, WakeState& s, double t_rel,
+  static void StepOnce(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_rel,
                        InducedVelocityEvaluator& ev, double dt) {
-    const int nf = s.filament_count_;
-    const int per = s.live_ + 1;
+    const int nf = s.filament_count;
+    const int per = s.live + 1;
     BeginStep(m, in, s, t_rel);
 
     // Predictor.
-    Build(m, s, s.nodes_, nullptr, &s.segments_);
-    NodeVelocities(m, s, s.nodes_, ev, &s.vel_);
+    Build(m, s, s.nodes, nullptr, &s.segments);
+    NodeVelocities(m, s, s.nodes, ev, &s.vel);
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < per; ++k) {
         const int sl = s.Slot(f, k);
-        s.pos_pred_.col(sl) = s.nodes_.col(sl) + dt * s.vel_.col(sl);
-        ClampAbovePlane(m, s, &s.pos_pred_, f, k);
+        s.pos_pred.col(sl) = s.nodes.col(sl) + dt * s.vel.col(sl);
+        ClampAbovePlane(m, s, &s.pos_pred, f, k);
       }
     // Blades and aircraft at t + dt.
     AdvanceBlades(m, in, s, t_rel + dt, dt);
-    Eigen::Matrix3Xd& tips = s.tips_;
+    Eigen::Matrix3Xd& tips = s.tips;
     for (int f = 0; f < nf; ++f) tips.col(f) = ReleasePoint(m, s, f);
     // Corrector.
-    Build(m, s, s.pos_pred_, &tips, &s.segments_);
-    NodeVelocities(m, s, s.pos_pred_, ev, &s.vel_pred_);
+    Build(m, s, s.pos_pred, &tips, &s.segments);
+    NodeVelocities(m, s, s.pos_pred, ev, &s.vel_pred);
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < per; ++k) {
         const int sl = s.Slot(f, k);
-        CommitNode(m, s, f, k, s.nodes_.col(sl) + 0.5 * dt * (s.vel_.col(sl) + s.vel_pred_.col(sl)),
+        CommitNode(m, s, f, k, s.nodes.col(sl) + 0.5 * dt * (s.vel.col(sl) + s.vel_pred.col(sl)),
                    dt);
       }
     // Release: shift every ring by one and put a new node 0 on the blade.
-    s.head_ = (s.head_ + s.stride_ - 1) % s.stride_;
-    s.live_ = std::min(s.live_ + 1, m.segments_per_filament());
+    s.head = (s.head + s.stride - 1) % s.stride;
+    s.live = std::min(s.live + 1, m.segments_per_filament());
     for (int f = 0; f < nf; ++f) {
       const int sl = s.Slot(f, 0);
-      s.nodes_.col(sl) = tips.col(f);
-      s.birth_gamma_[sl] = s.gamma_bound_[m.filaments()[f].rotor];
-      s.age_[sl] = 0.0;
-      s.decay_[sl] = 1.0;
-      s.ref_radius_[sl] = 0.0;
+      s.nodes.col(sl) = tips.col(f);
+      s.birth_gamma[sl] = s.gamma_bound[m.filaments()[f].rotor];
+      s.age[sl] = 0.0;
+      s.decay[sl] = 1.0;
+      s.ref_radius[sl] = 0.0;
       const WakeModel::Rotor& rot = m.rotors()[m.filaments()[f].rotor];
-      const AircraftPose& pose = s.poses_[rot.aircraft];
-      s.origin_.col(sl) = pose.position + pose.orientation * rot.spec->hub_offset_m;
+      const AircraftPose& pose = s.poses[rot.aircraft];
+      s.origin.col(sl) = pose.position + pose.orientation * rot.spec->hub_offset_m;
     }
     UpdateWallJetDecay(m, s);
-    CutOverstretched(m, s, s.steps_ + 1);
-    s.time_s_ += dt;
-    ++s.steps_;
+    CutOverstretched(m, s, s.steps + 1);
+    s.time_s += dt;
+    ++s.steps;
   }
 
   // Wall-jet decay. A tip vortex that has reached the ground rolls outward
@@ -403,25 +430,25 @@ struct WakeAccess {
   // exponent of 1.0 over 2-5 R and m_w = 1.1 gave 1.2-1.4, so the sheet
   // estimate (exponent = m_w) underestimates the decay by ~1.25x; the
   // default m_w = 0.95 targets the measured 1.1.
-  static void UpdateWallJetDecay(const WakeModel& m, WakeState& s) {
+  static void UpdateWallJetDecay(const WakeModel& m, WakeData& s) {
     const WakeParams& p = m.params();
     if (!p.ground_plane || p.wall_jet_decay_exponent <= 0.0) return;
     const double two_n = 2.0 * p.wall_jet_decay_exponent;
-    const Eigen::Vector3d drift = s.env_.Freestream();
-    for (int f = 0; f < s.filament_count_; ++f) {
+    const Eigen::Vector3d drift = s.env.Freestream();
+    for (int f = 0; f < s.filament_count; ++f) {
       const double layer =
           p.ground_layer_height_radii * m.rotors()[m.filaments()[f].rotor].spec->radius_m;
-      for (int k = 0; k < s.live_; ++k) {
+      for (int k = 0; k < s.live; ++k) {
         const int sl = s.Slot(f, k);
-        const Eigen::Vector3d mid = 0.5 * (s.nodes_.col(sl) + s.nodes_.col(s.Slot(f, k + 1)));
-        const double h = mid.z() - s.env_.deck_height_m;
+        const Eigen::Vector3d mid = 0.5 * (s.nodes.col(sl) + s.nodes.col(s.Slot(f, k + 1)));
+        const double h = mid.z() - s.env.deck_height_m;
         if (h >= layer) continue;
-        const Eigen::Vector3d c = s.origin_.col(sl) + s.age_[sl] * drift;
+        const Eigen::Vector3d c = s.origin.col(sl) + s.age[sl] * drift;
         const double r = std::hypot(mid.x() - c.x(), mid.y() - c.y());
-        if (s.ref_radius_[sl] <= 0.0) {
-          s.ref_radius_[sl] = std::max(r, 1e-6);
-        } else if (r > s.ref_radius_[sl]) {
-          s.decay_[sl] = std::min(s.decay_[sl], std::pow(s.ref_radius_[sl] / r, two_n));
+        if (s.ref_radius[sl] <= 0.0) {
+          s.ref_radius[sl] = std::max(r, 1e-6);
+        } else if (r > s.ref_radius[sl]) {
+          s.decay[sl] = std::min(s.decay[sl], std::pow(s.ref_radius[sl] / r, two_n));
         }
       }
     }
@@ -439,39 +466,39 @@ struct WakeAccess {
   // the filament's arc length) without moving a piece's ends apart.
   // steps_after: release steps taken at the end of this step (node k was
   // released at step steps_after - k).
-  static void CutOverstretched(const WakeModel& m, WakeState& s, long long steps_after) {
+  static void CutOverstretched(const WakeModel& m, WakeData& s, long long steps_after) {
     const WakeParams& p = m.params();
     if (!(p.max_stretch > 0.0)) return;
-    const Eigen::Vector3d drift = s.env_.Freestream();
-    for (int f = 0; f < s.filament_count_; ++f) {
+    const Eigen::Vector3d drift = s.env.Freestream();
+    for (int f = 0; f < s.filament_count; ++f) {
       const int rotor = m.filaments()[f].rotor;
       const double radius = m.rotors()[rotor].spec->radius_m;
-      const double dpsi = s.omega_[rotor] * m.time_step_s();
+      const double dpsi = s.omega[rotor] * m.time_step_s();
       const long long per_piece =
           dpsi > 0.0 ? std::max(1LL, std::llround(p.stretch_window_rad / dpsi)) : 1LL;
       // Segment k (nodes k, k + 1) belongs to piece (steps_after - 1 - k) / per_piece.
       int k0 = 0;
-      while (k0 < s.live_) {
+      while (k0 < s.live) {
         const long long piece = (steps_after - 1 - k0) / per_piece;
         int k1 = k0;
-        bool live = s.decay_[s.Slot(f, k0)] != 0.0;
-        while (k1 + 1 < s.live_ && (steps_after - 2 - k1) / per_piece == piece) {
+        bool live = s.decay[s.Slot(f, k0)] != 0.0;
+        while (k1 + 1 < s.live && (steps_after - 2 - k1) / per_piece == piece) {
           ++k1;
-          live = live || s.decay_[s.Slot(f, k1)] != 0.0;
+          live = live || s.decay[s.Slot(f, k1)] != 0.0;
         }
         if (live) {
           const int sl = s.Slot(f, k0);
-          const Eigen::Vector3d a = s.nodes_.col(sl);
-          const Eigen::Vector3d b = s.nodes_.col(s.Slot(f, k1 + 1));
-          const Eigen::Vector3d c = s.origin_.col(sl) + s.age_[sl] * drift;
+          const Eigen::Vector3d a = s.nodes.col(sl);
+          const Eigen::Vector3d b = s.nodes.col(s.Slot(f, k1 + 1));
+          const Eigen::Vector3d c = s.origin.col(sl) + s.age[sl] * drift;
           const Eigen::Vector3d mid = 0.5 * (a + b);
           const double r = std::hypot(mid.x() - c.x(), mid.y() - c.y());
           if ((b - a).norm() > p.max_stretch * (r + radius) * (k1 - k0 + 1) * dpsi) {
             for (int k = k0; k <= k1; ++k) {
               const int slk = s.Slot(f, k);
-              if (s.decay_[slk] == 0.0) continue;
-              s.decay_[slk] = 0.0;
-              ++s.cut_segments_;
+              if (s.decay[slk] == 0.0) continue;
+              s.decay[slk] = 0.0;
+              ++s.cut_segments;
             }
           }
         }
@@ -481,9 +508,9 @@ struct WakeAccess {
   }
 
   // Returns p lifted to the smallest height above the plane that markers keep.
-  static Eigen::Vector3d Lifted(const WakeModel& m, const WakeState& s, Eigen::Vector3d p) {
+  static Eigen::Vector3d Lifted(const WakeModel& m, const WakeData& s, Eigen::Vector3d p) {
     if (m.params().ground_plane) {
-      const double zmin = s.env_.deck_height_m + m.params().min_height_above_plane_m;
+      const double zmin = s.env.deck_height_m + m.params().min_height_above_plane_m;
       if (p.z() < zmin) p.z() = zmin;
     }
     return p;
@@ -496,11 +523,11 @@ struct WakeAccess {
   // filament, so its fade is that of the stage time). Segments that would
   // lie beyond the fully grown length are left out: they are dropped at the
   // end of the step. ny = 0 gives the geometry Build gives without new_tips.
-  static void BuildStage(const WakeModel& m, const WakeState& s, int ny,
+  static void BuildStage(const WakeModel& m, const WakeData& s, int ny,
                          const Eigen::Matrix3Xd& young, const Eigen::Matrix3Xd& pos,
                          double age_shift, SegmentSet* out) {
     out->Clear();
-    const int nf = s.filament_count_;
+    const int nf = s.filament_count;
     const int kk = m.params().release_steps_per_convection_step;
     const int n = m.segments_per_filament();
     const double h = m.time_step_s();
@@ -509,7 +536,7 @@ struct WakeAccess {
     };
     for (int f = 0; f < nf; ++f) {
       const int rotor = m.filaments()[f].rotor;
-      const double gb = s.gamma_bound_[rotor];
+      const double gb = s.gamma_bound[rotor];
       const double sign = Sign(m, f);
       for (int i = 0; i < ny && i < n; ++i) {
         const Eigen::Vector3d b =
@@ -517,11 +544,11 @@ struct WakeAccess {
         Emit(m, s, young.col(f * kk + i), b, sign * gb * Fade(m, i),
              CoreRadius(m, rotor, gb, (i + 0.5) * h), out);
       }
-      for (int k = 0; k < s.live_ && ny + k < n; ++k) {
+      for (int k = 0; k < s.live && ny + k < n; ++k) {
         const int sl = s.Slot(f, k), sl1 = s.Slot(f, k + 1);
-        const double g0 = s.birth_gamma_[sl];
-        const double age = 0.5 * (s.age_[sl] + s.age_[sl1]) + age_shift;
-        Emit(m, s, pos.col(sl), pos.col(sl1), sign * g0 * s.decay_[sl] * Fade(m, ny + k),
+        const double g0 = s.birth_gamma[sl];
+        const double age = 0.5 * (s.age[sl] + s.age[sl1]) + age_shift;
+        Emit(m, s, pos.col(sl), pos.col(sl1), sign * g0 * s.decay[sl] * Fade(m, ny + k),
              CoreRadius(m, rotor, g0, age), out);
       }
       if (m.filaments()[f].root) {
@@ -533,24 +560,24 @@ struct WakeAccess {
 
   // The wake's predicted geometry at t0 + j h of a frame step: every existing
   // marker moved by its predictor velocity (into *nodes, state slot layout),
-  // and the young markers of each filament (young_nodes_, newest first): the
+  // and the young markers of each filament (young_nodes, newest first): the
   // blade's release point of step j, then the markers released at steps
   // j - 1 .. 1 moved from their release points by their first velocities.
-  static void ExtrapolateStage(const WakeModel& m, WakeState& s, int j, double h,
+  static void ExtrapolateStage(const WakeModel& m, WakeData& s, int j, double h,
                                Eigen::Matrix3Xd* nodes) {
-    const int per = s.live_ + 1;
+    const int per = s.live + 1;
     const int kk = m.params().release_steps_per_convection_step;
     const double t = j * h;
-    for (int f = 0; f < s.filament_count_; ++f) {
+    for (int f = 0; f < s.filament_count; ++f) {
       for (int k = 0; k < per; ++k) {
         const int sl = s.Slot(f, k);
-        nodes->col(sl) = Lifted(m, s, s.nodes_.col(sl) + t * s.vel_.col(sl));
+        nodes->col(sl) = Lifted(m, s, s.nodes.col(sl) + t * s.vel.col(sl));
       }
-      s.young_nodes_.col(f * kk) = s.young_release_.col(f * kk + j - 1);
+      s.young_nodes.col(f * kk) = s.young_release.col(f * kk + j - 1);
       for (int i = 1; i < j; ++i) {
         const int idx = f * kk + j - i - 1;  // Released at step j - i.
-        s.young_nodes_.col(f * kk + i) =
-            Lifted(m, s, s.young_release_.col(idx) + (i * h) * s.young_vel0_.col(idx));
+        s.young_nodes.col(f * kk + i) =
+            Lifted(m, s, s.young_release.col(idx) + (i * h) * s.young_vel0.col(idx));
       }
     }
   }
@@ -581,14 +608,14 @@ struct WakeAccess {
   //    t0 + H (the blade at P_mr, every young marker at x~, ages and fades
   //    of t0 + H).
   // Two evaluations of all markers per frame step instead of 2 mr.
-  static void StepFrame(const WakeModel& m, const WakeInputs& in, WakeState& s, double t_rel,
+  static void StepFrame(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_rel,
                         InducedVelocityEvaluator& ev, double h, int mr) {
-    const int nf = s.filament_count_;
-    const int per = s.live_ + 1;
+    const int nf = s.filament_count;
+    const int per = s.live + 1;
     const int kk = m.params().release_steps_per_convection_step;
     const double big_h = mr * h;
     const CoreModel core = m.params().core_model;
-    const Eigen::Vector3d u_inf = s.env_.Freestream();
+    const Eigen::Vector3d u_inf = s.env.Freestream();
     BeginStep(m, in, s, t_rel);
     // Release points and hub centres at t0 + j h, j = 1 .. mr (the blades
     // advance exactly as mr StepOnce calls would move them).
@@ -596,88 +623,88 @@ struct WakeAccess {
       AdvanceBlades(m, in, s, t_rel + j * h, h);
       for (int f = 0; f < nf; ++f) {
         const WakeModel::Rotor& rot = m.rotors()[m.filaments()[f].rotor];
-        const AircraftPose& pose = s.poses_[rot.aircraft];
-        s.young_release_.col(f * kk + j - 1) = ReleasePoint(m, s, f);
-        s.young_origin_.col(f * kk + j - 1) = pose.position + pose.orientation * rot.spec->hub_offset_m;
+        const AircraftPose& pose = s.poses[rot.aircraft];
+        s.young_release.col(f * kk + j - 1) = ReleasePoint(m, s, f);
+        s.young_origin.col(f * kk + j - 1) = pose.position + pose.orientation * rot.spec->hub_offset_m;
       }
     }
     // Predictor of the existing markers: the wake at t0.
-    BuildStage(m, s, 0, s.young_nodes_, s.nodes_, 0.0, &s.segments_);
-    NodeVelocities(m, s, s.nodes_, ev, &s.vel_);
+    BuildStage(m, s, 0, s.young_nodes, s.nodes, 0.0, &s.segments);
+    NodeVelocities(m, s, s.nodes, ev, &s.vel);
     // Predictor of the young markers, at their release points and times.
     for (int j = 1; j < mr; ++j) {
       const double tj = j * h;
-      ExtrapolateStage(m, s, j, h, &s.stage_nodes_);
-      for (int f = 0; f < nf; ++f) s.free_pts_.col(f) = s.young_release_.col(f * kk + j - 1);
-      BuildStage(m, s, j, s.young_nodes_, s.stage_nodes_, tj, &s.segments_);
-      ev.Evaluate(s.segments_, core, s.free_pts_.leftCols(nf), s.free_vel_.leftCols(nf));
-      for (int f = 0; f < nf; ++f) s.young_vel0_.col(f * kk + j - 1) = s.free_vel_.col(f) + u_inf;
+      ExtrapolateStage(m, s, j, h, &s.stage_nodes);
+      for (int f = 0; f < nf; ++f) s.free_pts.col(f) = s.young_release.col(f * kk + j - 1);
+      BuildStage(m, s, j, s.young_nodes, s.stage_nodes, tj, &s.segments);
+      ev.Evaluate(s.segments, core, s.free_pts.leftCols(nf), s.free_vel.leftCols(nf));
+      for (int f = 0; f < nf; ++f) s.young_vel0.col(f * kk + j - 1) = s.free_vel.col(f) + u_inf;
     }
     // Predicted positions at t0 + H.
-    ExtrapolateStage(m, s, mr, h, &s.pos_pred_);
+    ExtrapolateStage(m, s, mr, h, &s.pos_pred);
     // Corrector: every marker in the wake at t0 + H.
-    BuildStage(m, s, mr, s.young_nodes_, s.pos_pred_, big_h, &s.segments_);
+    BuildStage(m, s, mr, s.young_nodes, s.pos_pred, big_h, &s.segments);
     int q = 0;
     for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < per; ++k) s.free_pts_.col(q++) = s.pos_pred_.col(s.Slot(f, k));
+      for (int k = 0; k < per; ++k) s.free_pts.col(q++) = s.pos_pred.col(s.Slot(f, k));
     for (int f = 0; f < nf; ++f)
-      for (int i = 1; i < mr; ++i) s.free_pts_.col(q++) = s.young_nodes_.col(f * kk + i);
-    ev.Evaluate(s.segments_, core, s.free_pts_.leftCols(q), s.free_vel_.leftCols(q));
+      for (int i = 1; i < mr; ++i) s.free_pts.col(q++) = s.young_nodes.col(f * kk + i);
+    ev.Evaluate(s.segments, core, s.free_pts.leftCols(q), s.free_vel.leftCols(q));
     q = 0;
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < per; ++k) {
         const int sl = s.Slot(f, k);
-        const Eigen::Vector3d u1 = s.free_vel_.col(q++) + u_inf;
-        CommitNode(m, s, f, k, s.nodes_.col(sl) + 0.5 * big_h * (s.vel_.col(sl) + u1), big_h);
+        const Eigen::Vector3d u1 = s.free_vel.col(q++) + u_inf;
+        CommitNode(m, s, f, k, s.nodes.col(sl) + 0.5 * big_h * (s.vel.col(sl) + u1), big_h);
       }
     // Release: shift every ring by mr; node i < mr is the marker released
     // i release steps before t0 + H (node 0 on the blade).
-    s.head_ = (s.head_ + s.stride_ - mr) % s.stride_;
-    s.live_ = std::min(s.live_ + mr, m.segments_per_filament());
+    s.head = (s.head + s.stride - mr) % s.stride;
+    s.live = std::min(s.live + mr, m.segments_per_filament());
     for (int f = 0; f < nf; ++f) {
-      const double gb = s.gamma_bound_[m.filaments()[f].rotor];
+      const double gb = s.gamma_bound[m.filaments()[f].rotor];
       for (int i = 0; i < mr; ++i) {
         const int idx = f * kk + mr - i - 1;  // Released at step mr - i.
         const int sl = s.Slot(f, i);
-        s.birth_gamma_[sl] = gb;
-        s.age_[sl] = 0.0;
-        s.decay_[sl] = 1.0;
-        s.ref_radius_[sl] = 0.0;
-        s.origin_.col(sl) = s.young_origin_.col(idx);
+        s.birth_gamma[sl] = gb;
+        s.age[sl] = 0.0;
+        s.decay[sl] = 1.0;
+        s.ref_radius[sl] = 0.0;
+        s.origin.col(sl) = s.young_origin.col(idx);
         // Released at its release point (where it stays on numerical
         // trouble), then its own Heun step of i h.
-        s.nodes_.col(sl) = s.young_release_.col(idx);
+        s.nodes.col(sl) = s.young_release.col(idx);
         if (i == 0) continue;
-        const Eigen::Vector3d u1 = s.free_vel_.col(q++) + u_inf;
+        const Eigen::Vector3d u1 = s.free_vel.col(q++) + u_inf;
         CommitNode(m, s, f, i,
-                   s.young_release_.col(idx) + (0.5 * i * h) * (s.young_vel0_.col(idx) + u1),
+                   s.young_release.col(idx) + (0.5 * i * h) * (s.young_vel0.col(idx) + u1),
                    i * h);
       }
     }
     UpdateWallJetDecay(m, s);
-    CutOverstretched(m, s, s.steps_ + mr);
-    s.time_s_ += big_h;
-    s.steps_ += mr;
+    CutOverstretched(m, s, s.steps + mr);
+    s.time_s += big_h;
+    s.steps += mr;
   }
 
-  static void BuildCurrent(const WakeModel& m, const WakeState& s, SegmentSet* out) {
-    Build(m, s, s.nodes_, nullptr, out);
+  static void BuildCurrent(const WakeModel& m, const WakeData& s, SegmentSet* out) {
+    Build(m, s, s.nodes, nullptr, out);
   }
 
-  static void Step(const WakeModel& model, const WakeInputs& inputs, WakeState& state,
+  static void Step(const WakeModel& model, const WakeInputs& inputs, WakeData& state,
                    InducedVelocityEvaluator& evaluator, double dt) {
     assert(inputs.aircraft.size() == model.aircraft().size());
     assert(static_cast<int>(inputs.thrust_n.size()) == model.rotor_count());
     assert(static_cast<int>(inputs.rotor_speed_rad_s.size()) == model.rotor_count());
-    state.env_ = inputs.environment;
+    state.env = inputs.environment;
     const double h = model.time_step_s();
     // The wake's clock lags the caller's by the pending remainder: the
     // inputs describe the caller's time, so sub-step i starts at
     // i h - lag relative to them.
-    const double lag = state.pending_s_;
-    state.pending_s_ += dt;
-    const int n = static_cast<int>(std::floor(state.pending_s_ / h + 1e-9));
-    state.pending_s_ = std::max(0.0, state.pending_s_ - n * h);
+    const double lag = state.pending_s;
+    state.pending_s += dt;
+    const int n = static_cast<int>(std::floor(state.pending_s / h + 1e-9));
+    state.pending_s = std::max(0.0, state.pending_s - n * h);
     const int k = std::min(model.params().release_steps_per_convection_step,
                            model.segments_per_filament());
     if (k <= 1) {
@@ -698,26 +725,28 @@ struct WakeAccess {
       }
     }
     // Keep the poses at the end of the interval for field evaluations.
-    for (std::size_t a = 0; a < state.poses_.size(); ++a)
-      state.poses_[a] = Advance(inputs.aircraft[a], n * h - lag);
+    for (std::size_t a = 0; a < state.poses.size(); ++a)
+      state.poses[a] = Advance(inputs.aircraft[a], n * h - lag);
   }
 };
 
+}  // namespace
+
 void WakeSegmentProperties(const WakeModel& model, const WakeState& state, int f, int k,
                            double* gamma, double* core_radius) {
-  WakeAccess::Segment(model, state, f, k, gamma, core_radius);
+  WakeOps::Segment(model, *state.data_, f, k, gamma, core_radius);
 }
 
 void StepWake(const WakeModel& model, const WakeInputs& inputs, WakeState& state,
               InducedVelocityEvaluator& evaluator, double dt) {
-  WakeAccess::Step(model, inputs, state, evaluator, dt);
+  WakeOps::Step(model, inputs, *state.data_, evaluator, dt);
 }
 
 void BuildWakeSegments(const WakeModel& model, const WakeState& state, SegmentSet* segments) {
   const int bound = model.params().root_trailer ? model.filament_count() : 0;
   const int need = 2 * (model.filament_count() * (model.segments_per_filament() + 1) + bound);
   if (segments->capacity() < need) segments->Reserve(need);
-  WakeAccess::BuildCurrent(model, state, segments);
+  WakeOps::BuildCurrent(model, *state.data_, segments);
 }
 
 double TurnsToReach(const RotorSpec& rotor, const WakeParams& params, double hub_height_m,

@@ -136,6 +136,9 @@ struct WakeInputs {
 };
 
 class WakeState;
+namespace internal {
+struct WakeData;  // core/src/wake_internal.h
+}  // namespace internal
 
 // The immutable wake model of all rotors of all aircraft at one site.
 class WakeModel {
@@ -195,74 +198,52 @@ class WakeModel {
 };
 
 // The evolving wake: marker positions and per-segment strength state.
+// Copyable: a copy is a deep copy (wake and step scratch), a snapshot that
+// steps on bit for bit like the original.
 class WakeState {
  public:
+  // An empty state of no filaments; WakeModel::NewState sizes one for a model.
+  WakeState();
+  WakeState(const WakeState& other);
+  WakeState& operator=(const WakeState& other);
+  ~WakeState();
+
   // Returns the simulated time (s) since the state was created.
-  double time_s() const { return time_s_; }
+  double time_s() const;
   // Returns the number of release (azimuth) steps taken: one segment per
   // filament each, however many convection steps covered them.
-  long long steps() const { return steps_; }
+  long long steps() const;
   // Returns the number of live segments per filament (grows to the maximum).
-  int live_segments_per_filament() const { return live_; }
+  int live_segments_per_filament() const;
   // Returns the current number of wake segments (without images).
-  int segment_count() const { return live_ * filament_count_; }
+  int segment_count() const;
   // Returns node k (0 = at the blade, k = live = oldest) of filament f (m).
-  Eigen::Vector3d Node(int f, int k) const { return nodes_.col(Slot(f, k)); }
+  Eigen::Vector3d Node(int f, int k) const;
   // Returns the age (s) of node k of filament f.
-  double NodeAge(int f, int k) const { return age_[Slot(f, k)]; }
+  double NodeAge(int f, int k) const;
   // Returns the current blade azimuth of rotor r (rad).
-  double azimuth(int r) const { return azimuth_[r]; }
+  double azimuth(int r) const;
   // Returns the current bound circulation of rotor r (m^2/s).
-  double bound_circulation(int r) const { return gamma_bound_[r]; }
+  double bound_circulation(int r) const;
   // Returns the number of node updates that came out non-finite and were
   // rejected since the state was created (the node kept its old position and
   // its segments lost their circulation).
-  long long nonfinite_nodes() const { return nonfinite_nodes_; }
+  long long nonfinite_nodes() const;
   // Returns the number of segments cut for over-stretching (max_stretch).
-  long long cut_segments() const { return cut_segments_; }
+  long long cut_segments() const;
   // Returns the environment of the last step.
-  const WakeEnvironment& environment() const { return env_; }
+  const WakeEnvironment& environment() const;
 
  private:
-  friend class WakeModel;
-  friend struct WakeAccess;  // wake.cc internals.
-  int Slot(int f, int k) const { return f * stride_ + (head_ + k) % stride_; }
+  friend class WakeModel;  // NewState sizes the data.
+  friend void StepWake(const WakeModel& model, const WakeInputs& inputs, WakeState& state,
+                       InducedVelocityEvaluator& evaluator, double dt);
+  friend void BuildWakeSegments(const WakeModel& model, const WakeState& state,
+                                SegmentSet* segments);
+  friend void WakeSegmentProperties(const WakeModel& model, const WakeState& state, int f, int k,
+                                    double* gamma, double* core_radius);
 
-  int filament_count_ = 0;
-  int stride_ = 0;        // Nodes per filament ring (segments + 1).
-  int head_ = 0;          // Ring index of node 0 (newest).
-  int live_ = 0;          // Live segments per filament.
-  double time_s_ = 0.0;
-  double pending_s_ = 0.0;  // Time not yet stepped (less than one wake step).
-  long long steps_ = 0;
-  long long nonfinite_nodes_ = 0;
-  long long cut_segments_ = 0;
-  Eigen::Matrix3Xd nodes_;       // Marker positions, ring per filament.
-  Eigen::VectorXd birth_gamma_;  // Bound circulation when the node was released (per node slot).
-  Eigen::VectorXd age_;          // Age of each node (s).
-  Eigen::VectorXd decay_;        // Wall-jet decay factor of the segment starting at the node (<= 1).
-  Eigen::VectorXd ref_radius_;   // Ring radius of the segment when it entered the ground layer (0: not yet).
-  Eigen::Matrix3Xd origin_;      // Hub centre when the node was released (m).
-  Eigen::Matrix3Xd vel_;         // Scratch: velocity at the nodes.
-  Eigen::Matrix3Xd vel_pred_;    // Scratch: velocity at the predicted nodes.
-  Eigen::Matrix3Xd pos_pred_;    // Scratch: predicted node positions.
-  Eigen::Matrix3Xd free_pts_;    // Scratch: packed free nodes.
-  Eigen::Matrix3Xd free_vel_;    // Scratch: velocities at the packed free nodes.
-  Eigen::Matrix3Xd tips_;        // Scratch: release points at the end of a step.
-  // Frame-step scratch, column f * K + (j - 1) for the marker filament f
-  // releases at the j-th release step of a convection step (K = the model's
-  // release_steps_per_convection_step).
-  Eigen::Matrix3Xd young_release_;  // Release points (m).
-  Eigen::Matrix3Xd young_origin_;   // Hub centre at release (m).
-  Eigen::Matrix3Xd young_vel0_;     // Velocity at release (m/s).
-  Eigen::Matrix3Xd young_nodes_;    // Young nodes of a stage geometry, newest first (m).
-  Eigen::Matrix3Xd stage_nodes_;    // Existing nodes extrapolated to a stage time (m).
-  SegmentSet segments_;          // Scratch: wake + image segments.
-  std::vector<double> azimuth_;
-  std::vector<double> gamma_bound_;
-  std::vector<double> omega_;
-  std::vector<AircraftPose> poses_;
-  WakeEnvironment env_;
+  std::unique_ptr<internal::WakeData> data_;  // Never null.
 };
 
 // Advances the wake by dt (s) in whole wake steps of model.time_step_s()
