@@ -216,7 +216,7 @@ bool HazardModel::EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& veloc
   for (int k = 0; k < k_count; ++k) {
     const double ux = velocities(0, k);
     const double uy = velocities(1, k);
-    // Same summation as Evaluate (weights times |U_h|^2, then rho), so a person
+    // Same summation as EvaluateHazardGrid (weights times |U_h|^2, then rho), so a person
     // and a grid cell with the same flow get the same bits.
     const double wq = station_weight_m2_[k] * (ux * ux + uy * uy);
     force += wq;
@@ -293,8 +293,9 @@ HazardGridState::HazardGridState(const HazardGridModel& model)
   cells_per_index[0] = model.cell_count();
 }
 
-bool Evaluate(const HazardGridModel& model, const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-              double air_density_kg_m3, HazardGridState* state, std::string* error) {
+bool EvaluateHazardGrid(const HazardGridModel& model,
+                        const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                        double air_density_kg_m3, HazardGridState* state, std::string* error) {
   assert(state != nullptr);
   if (velocities.cols() != model.point_count()) {
     SetError(error, "hazard grid: got " + std::to_string(velocities.cols()) + " velocities, need " +

@@ -110,8 +110,9 @@ double ThreadCpuSeconds() {
 
 // A hovering UH-60A, hub at 7.62 m, wake of `turns` turns of 20 segments
 // per blade (4 blades: 400 elements for 5 turns, 4000 for 50), grown to full
-// length once per process and copied for every benchmark run. `release_steps`
-// is WakeParams::release_steps_per_convection_step: 5 is the real-time
+// length once per process and copied for every benchmark run.
+// `release_steps_per_convection_step` is WakeParams' parameter of that
+// name: 5 is the real-time
 // (frame-step) wake the daemon runs, one Heun step per 17.2 Hz frame; 1 the
 // fine-step wake, one Heun step per 18 deg azimuth step (5 per frame).
 struct HoverWake {
@@ -122,14 +123,14 @@ struct HoverWake {
 
 constexpr int kFrameStep = 5;  // Release steps per convection step of the real-time wake.
 
-const HoverWake& GrownWake(int turns, int release_steps = kFrameStep) {
+const HoverWake& GrownWake(int turns, int release_steps_per_convection_step = kFrameStep) {
   static std::map<std::pair<int, int>, std::unique_ptr<HoverWake>> cache;
-  auto& slot = cache[{turns, release_steps}];
+  auto& slot = cache[{turns, release_steps_per_convection_step}];
   if (!slot) {
     slot = std::make_unique<HoverWake>();
     WakeParams params;
     params.turns = turns;
-    params.release_steps_per_convection_step = release_steps;
+    params.release_steps_per_convection_step = release_steps_per_convection_step;
     std::string error;
     slot->model = WakeModel::Create({rw::test::Uh60a()}, params, &error);
     if (!slot->model) {
@@ -177,8 +178,8 @@ Eigen::Matrix3Xd RandomBoxPoints(int m) {
 // One frame: the wake step (self-induction through a multipole evaluator)
 // and the rotorwash at the fixed field points (prepared target tree).
 void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& points, int threads,
-               int release_steps, double field_error = 1e-4) {
-  const HoverWake& hw = GrownWake(turns, release_steps);
+               int release_steps_per_convection_step, double field_error = 1e-4) {
+  const HoverWake& hw = GrownWake(turns, release_steps_per_convection_step);
   WakeState wake = *hw.grown;
   std::unique_ptr<TwoThreadPool> pool;
   MultipoleOptions options;
@@ -209,7 +210,7 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   // and segment pieces (4, 8 leaf radii) changed it by less than the
   // machine's noise. The fine-step variant keeps the default 1e-4.
   MultipoleOptions wake_options = options;
-  if (release_steps > 1) wake_options.relative_error = 1e-3;
+  if (release_steps_per_convection_step > 1) wake_options.relative_error = 1e-3;
   MultipoleEvaluator wake_eval(wake_options), field_eval(field_options);
   field_eval.PrepareTargets(points);
   SegmentSet segments;
@@ -263,7 +264,7 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   state.counters["threads"] = threads;
   state.counters["order"] = field_eval.stats().order;
   state.counters["theta"] = field_eval.stats().theta;
-  state.counters["release_steps"] = release_steps;
+  state.counters["release_steps_per_convection_step"] = release_steps_per_convection_step;
   state.counters["field_error"] = field_error;
 }
 
@@ -285,7 +286,7 @@ BENCHMARK(BM_SeedCase)
     ->Args({2, 1, 4})
     ->Args({1, kFrameStep, 3})
     ->Args({2, kFrameStep, 3})
-    ->ArgNames({"threads", "release_steps", "field_neg_log10_eps"})
+    ->ArgNames({"threads", "release_steps_per_convection_step", "field_neg_log10_eps"})
     ->UseRealTime()
     ->MinTime(1.0)
     ->Unit(benchmark::kMillisecond);
@@ -302,7 +303,7 @@ BENCHMARK(BM_RealtimeCurve)
     ->ArgsProduct({{5, 50}, {100, 1000, 10000, 100000}, {kFrameStep}})
     ->Args({5, 10000, 1})
     ->Args({50, 100000, 1})
-    ->ArgNames({"turns", "points", "release_steps"})
+    ->ArgNames({"turns", "points", "release_steps_per_convection_step"})
     ->UseRealTime()
     ->MinTime(0.5)
     ->Unit(benchmark::kMillisecond);
@@ -492,7 +493,7 @@ void BM_HazardGrid(benchmark::State& state) {
     ev.EvaluatePrepared(segments, core, vel);
     vel.colwise() += wind;
     const auto t1 = std::chrono::steady_clock::now();
-    Evaluate(*grid, vel, 1.225, &hazard);
+    EvaluateHazardGrid(*grid, vel, 1.225, &hazard);
     const auto t2 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(hazard.force_n.data());
     field_s += std::chrono::duration<double>(t1 - t0).count();

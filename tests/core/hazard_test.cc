@@ -115,7 +115,7 @@ Eigen::Matrix3Xd FlowAt(const Eigen::Matrix3Xd& points, const Flow& flow) {
 HazardGridState EvaluateGrid(const HazardGridModel& model, const Eigen::Matrix3Xd& velocities) {
   HazardGridState state(model);
   std::string error;
-  EXPECT_TRUE(Evaluate(model, velocities, kRho, &state, &error)) << error;
+  EXPECT_TRUE(EvaluateHazardGrid(model, velocities, kRho, &state, &error)) << error;
   return state;
 }
 
@@ -287,10 +287,10 @@ TEST(HazardIndex, ThresholdWindSpeedsGiveTheirIndex) {
     // The grid computes its index from the double force, not the stored float
     // (which rounds by 6e-8, more than the 2e-13 margin here).
     vel.colwise() = Eigen::Vector3d(u * (1.0 + 1e-13), 0.0, 0.0);
-    ASSERT_TRUE(Evaluate(g, vel, kRho, &s));
+    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s));
     EXPECT_EQ(s.cells_per_index[i + 1], g.cell_count());
     vel.colwise() = Eigen::Vector3d(u * (1.0 - 1e-13), 0.0, 0.0);
-    ASSERT_TRUE(Evaluate(g, vel, kRho, &s));
+    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s));
     EXPECT_EQ(s.cells_per_index[i], g.cell_count());
   }
 }
@@ -550,12 +550,12 @@ TEST_F(WallJetGrid, DeterministicAndAllocationFree) {
   const float* data = a.force_n.data();
   g_allocs = 0;
   g_count_allocs = true;
-  const bool ok_a = Evaluate(grid_, vel, kRho, &a);
-  const bool ok_b = Evaluate(grid_, vel, kRho, &b);
-  const bool ok_again = Evaluate(grid_, vel, kRho, &a);
+  const bool ok_a = EvaluateHazardGrid(grid_, vel, kRho, &a);
+  const bool ok_b = EvaluateHazardGrid(grid_, vel, kRho, &b);
+  const bool ok_again = EvaluateHazardGrid(grid_, vel, kRho, &a);
   g_count_allocs = false;
   ASSERT_TRUE(ok_a && ok_b && ok_again);
-  EXPECT_EQ(g_allocs.load(), 0) << "Evaluate allocated";
+  EXPECT_EQ(g_allocs.load(), 0) << "EvaluateHazardGrid allocated";
   EXPECT_EQ(a.force_n.data(), data);
   // Same inputs, same bits.
   EXPECT_EQ(std::memcmp(a.force_n.data(), b.force_n.data(), a.force_n.size() * sizeof(float)), 0);
@@ -607,20 +607,20 @@ TEST(HazardGrid, EvaluateRejectsBadInputAndLeavesTheState) {
   s.force_n[3] = 42.0f;
   std::string error;
   Eigen::Matrix3Xd vel = Eigen::Matrix3Xd::Zero(3, g.point_count() - 1);
-  EXPECT_FALSE(Evaluate(g, vel, kRho, &s, &error));
+  EXPECT_FALSE(EvaluateHazardGrid(g, vel, kRho, &s, &error));
   EXPECT_NE(error.find("21599"), std::string::npos) << error;
   vel = Eigen::Matrix3Xd::Zero(3, g.point_count());
-  EXPECT_FALSE(Evaluate(g, vel, -1.0, &s, &error));
+  EXPECT_FALSE(EvaluateHazardGrid(g, vel, -1.0, &s, &error));
   EXPECT_NE(error.find("air density"), std::string::npos) << error;
-  EXPECT_FALSE(Evaluate(g, vel, std::numeric_limits<double>::infinity(), &s, &error));
+  EXPECT_FALSE(EvaluateHazardGrid(g, vel, std::numeric_limits<double>::infinity(), &s, &error));
   HazardGridSpec small;
   small.extent_x_m = 10.0;
   const HazardGridModel other = MakeGrid(small);
   HazardGridState wrong(other);
-  EXPECT_FALSE(Evaluate(g, vel, kRho, &wrong, &error));
+  EXPECT_FALSE(EvaluateHazardGrid(g, vel, kRho, &wrong, &error));
   EXPECT_NE(error.find("another grid"), std::string::npos) << error;
   EXPECT_EQ(s.force_n[3], 42.0f);
-  EXPECT_TRUE(Evaluate(g, vel, kRho, &s, &error));
+  EXPECT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s, &error));
   EXPECT_EQ(s.force_n[3], 0.0f);
 }
 

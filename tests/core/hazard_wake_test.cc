@@ -64,7 +64,7 @@ MeanField RunHazard(const Eigen::Vector3d& wind) {
     if (f * frame < duration - window) continue;
     flow.Refresh();
     flow.Velocity(grid->field_points(), vel);
-    EXPECT_TRUE(Evaluate(*grid, vel, 1.225, &hs, &err)) << err;
+    EXPECT_TRUE(EvaluateHazardGrid(*grid, vel, 1.225, &hs, &err)) << err;
     for (int c = 0; c < grid->cell_count(); ++c) {
       mf.force[c] += static_cast<double>(hs.force_n[c]);
       // Thresholds respected exactly, frame by frame, on the real field.

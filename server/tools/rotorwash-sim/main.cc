@@ -405,7 +405,7 @@ int main(int argc, char** argv) {
       hazard_evaluator.EvaluatePrepared(flow.segments(), wake->params().core_model,
                                         hazard_velocity);
       hazard_velocity.colwise() += inputs.environment.Freestream();
-      if (!rw::core::Evaluate(*hazard_grid, hazard_velocity, rho, &*hazard_state, &error)) {
+      if (!rw::core::EvaluateHazardGrid(*hazard_grid, hazard_velocity, rho, &*hazard_state, &error)) {
         std::fprintf(stderr, "rotorwash-sim: hazard grid: %s\n", error.c_str());
         return kExitRuntime;
       }

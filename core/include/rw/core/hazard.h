@@ -17,7 +17,7 @@
 // Plain structs come in (validated once by the Validate* helpers or by the
 // Create functions); the models are immutable after Create and thread safe to
 // read; a HazardGridState is allocated once per grid model and is written by
-// Evaluate without any allocation. A state must not be evaluated from two
+// EvaluateHazardGrid without any allocation. A state must not be evaluated from two
 // threads at once. Eigen and the standard library only; no I/O.
 #ifndef RW_CORE_HAZARD_H_
 #define RW_CORE_HAZARD_H_
@@ -129,7 +129,7 @@ std::string ValidateHazardGridSpec(const HazardGridSpec& spec);
 // Returns the hazard index 0..3 of a force (N): the number of thresholds the
 // force reaches. A force exactly equal to a threshold reaches it (F >= t1 -> 1,
 // F >= t2 -> 2, F >= t3 -> 3); a non-finite force gives 3 (the conservative
-// answer; Evaluate counts such cells).
+// answer; EvaluateHazardGrid counts such cells).
 int HazardIndex(double force_n, const HazardThresholds& thresholds);
 
 // Returns the horizontal force (N) that tips the person over about the edge of
@@ -273,8 +273,10 @@ struct HazardGridState {
 // unchanged, if velocities does not have point_count() columns, the density is
 // not positive and finite, or the state was not made for this model. Does not
 // allocate on success.
-bool Evaluate(const HazardGridModel& model, const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-              double air_density_kg_m3, HazardGridState* state, std::string* error = nullptr);
+bool EvaluateHazardGrid(const HazardGridModel& model,
+                        const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                        double air_density_kg_m3, HazardGridState* state,
+                        std::string* error = nullptr);
 
 }  // namespace rw::core
 
