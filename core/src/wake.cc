@@ -255,8 +255,7 @@ struct WakeOps {
   // z = deck with the opposite circulation (no flow through the plane). The
   // frame-step (real-time) wake leaves out segments of exactly zero
   // circulation (cut or silenced: ~10 % of a 50-turn ground-effect wake),
-  // which induce nothing; the fine-step wake keeps them, so that its results
-  // stay bit for bit those of earlier versions.
+  // which induce nothing; the fine-step wake keeps them.
   static void Emit(const WakeModel& m, const WakeData& s, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b, double g, double rc, SegmentSet* out) {
     if (g == 0.0 && m.params().release_steps_per_convection_step > 1) return;

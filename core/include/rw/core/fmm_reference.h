@@ -51,8 +51,9 @@ class ParticleMultipoleEvaluator final {
 
 // Adds to velocities.col(j) (m/s) the velocity induced at targets.col(j) (m)
 // by every segment, by direct summation with the single-precision kernel
-// (relative error about 1e-6; about twice the speed of the double
-// AddInducedVelocityDirect). Same chunking and determinism.
+// (relative error about 1e-6; twice the SIMD lanes of the double
+// AddInducedVelocityDirect, tests/bench/ times both). Same chunking and
+// determinism.
 // REQUIRES: velocities.cols() == targets.cols().
 void AddInducedVelocityDirectSingle(const SegmentSet& sources, CoreModel model,
                                     const Eigen::Ref<const Eigen::Matrix3Xd>& targets,

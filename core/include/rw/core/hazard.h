@@ -62,19 +62,19 @@ struct WidthBand {
   double width_m = 0.0;  // Frontal (projected) width of the body in the band (m), > 0.
 };
 
-// The standard person. Defaults: a 1.8 m, 77 kg adult male (the issue's
-// standard person) in working clothes with a flight-deck cranial/helmet, arms
-// at the sides. The width profile is built from rounded anthropometric means of
-// adult men (e.g. ANSUR II): crotch height about 0.84 m and two legs of mean
-// breadth about 0.15 m each (thigh about 0.18 m tapering to the ankle) give the
-// legs band 0-0.85 m at 0.30 m; the torso with the arms hanging at the sides
-// widens from hip breadth (about 0.36 m) to shoulder (bideltoid) breadth (about
-// 0.50 m) at about 1.5 m, a mean of 0.44 m over 0.85-1.55 m; neck (about 0.12 m)
-// and head (about 0.16 m breadth, plus helmet and ear defenders) average 0.18 m
-// over 1.55-1.8 m. Frontal area 0.85*0.30 + 0.70*0.44 + 0.25*0.18 = 0.608 m^2,
-// in the 0.6-0.7 m^2 range, and consistent with about 0.3 of the DuBois body
-// surface area (1.97 m^2 for 1.8 m and 77 kg) that a standing person projects
-// frontally.
+// The standard person. Defaults: a 1.8 m, 77 kg adult male (the standard person
+// of the hazard index) in working clothes with a flight-deck cranial/helmet,
+// arms at the sides. The width profile is built from rounded anthropometric
+// means of adult men (e.g. ANSUR II): crotch height about 0.84 m and two legs
+// of mean breadth about 0.15 m each (thigh about 0.18 m tapering to the ankle)
+// give the legs band 0-0.85 m at 0.30 m; the torso with the arms hanging at the
+// sides widens from hip breadth (about 0.36 m) to shoulder (bideltoid) breadth
+// (about 0.50 m) at about 1.5 m, a mean of 0.44 m over 0.85-1.55 m; neck (about
+// 0.12 m) and head (about 0.16 m breadth, plus helmet and ear defenders)
+// average 0.18 m over 1.55-1.8 m. Frontal area 0.85*0.30 + 0.70*0.44 +
+// 0.25*0.18 = 0.608 m^2, in the 0.6-0.7 m^2 range, and consistent with about
+// 0.3 of the DuBois body surface area (1.97 m^2 for 1.8 m and 77 kg) that a
+// standing person projects frontally.
 struct PersonModel {
   double height_m = 1.8;                 // Stature (m), > 0.
   double mass_kg = 77.0;                 // Mass (kg), > 0, for the tipping estimate.

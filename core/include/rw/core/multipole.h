@@ -73,9 +73,9 @@ struct MultipoleOptions {
   // distance to that line, so their kernels add up to the segment's); it
   // makes the source cells of long, stretched wake segments compact enough
   // for the far field, so fewer source-target pairs are summed exactly
-  // (MultipoleStats::near_interactions). The benchmark's field evaluations
-  // use 4 (tests/bench/). The error promise is tested for 0.25 .. 1.5 (and
-  // 0).
+  // (MultipoleStats::near_interactions). tests/bench/ runs its field
+  // evaluations with 4 and measures what that saves. The error promise is
+  // tested for 0.25 .. 1.5 (and 0).
   double piece_length_leaf_radii = 0.0;
   // Use direct summation when sources x targets <= direct_max_interactions.
   bool auto_direct = true;

@@ -88,10 +88,10 @@ struct WakeParams {
   // released then is cut at 18 / 9 / 4.5 deg, and the outwash agrees;
   // tests/core/wake_convergence_test.cc). A window of one azimuth step or
   // less (e.g. 0) cuts single segments longer than max_stretch x (r + R) x
-  // the azimuth step, the criterion of earlier versions, which is not
-  // converged (3.2 / 18.9 / 65 %: a finer filament grows kinks between
-  // neighbouring markers that lengthen single segments without tearing the
-  // filament apart). 30 and 36 deg steps are unchanged.
+  // the azimuth step, a criterion that does not converge (3.2 / 18.9 / 65 %:
+  // a finer filament grows kinks between neighbouring markers that lengthen
+  // single segments without tearing the filament apart). With azimuth steps
+  // of 30 and 36 deg the default window is one step.
   double stretch_window_rad = 2.0 * 3.14159265358979323846 / 10.0;
   // Release steps (azimuth steps) covered by one convection step, in
   // [1, 64]. 1 (default): every azimuth step is one Heun step (two
