@@ -1,7 +1,6 @@
 #include "rw/core/biot_savart.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -81,11 +80,7 @@ void AddInducedVelocityDirect(const SegmentSet& sources, CoreModel model,
                               const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
                               Eigen::Ref<Eigen::Matrix3Xd> velocities,
                               const ParallelFor& parallel_for) {
-  // The kernel reads the columns as packed xyz triples.
-  assert(velocities.cols() == targets.cols());
-  assert(targets.outerStride() == 3 && velocities.outerStride() == 3);
-  fmm::DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
-                      velocities.data(), /*single=*/false, parallel_for);
+  fmm::AddSegmentsDirect(sources, model, targets, velocities, /*single=*/false, parallel_for);
 }
 
 void DirectEvaluator::Evaluate(const SegmentSet& sources, CoreModel model,

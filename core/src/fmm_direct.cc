@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -127,6 +128,17 @@ void DirectSegments(const SegmentSet& sources, CoreModel model, const double* ta
   for (int i = 0; i < n; ++i) soa.Set(i, sources, i, model, origin);
   const Job<SegmentSoA<double>> job{&soa, model, targets, origin, out, m, single};
   RunChunks(job, parallel_for, SegmentDispatch());
+}
+
+void AddSegmentsDirect(const SegmentSet& sources, CoreModel model,
+                       const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                       Eigen::Ref<Eigen::Matrix3Xd> velocities, bool single,
+                       const ParallelFor& parallel_for) {
+  // The kernel reads the columns as packed xyz triples.
+  assert(velocities.cols() == targets.cols());
+  assert(targets.outerStride() == 3 && velocities.outerStride() == 3);
+  DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
+                 velocities.data(), single, parallel_for);
 }
 
 void DirectParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,

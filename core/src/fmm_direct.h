@@ -25,6 +25,14 @@ inline constexpr int kDirectChunk = 256;
 void DirectSegments(const SegmentSet& sources, CoreModel model, const double* targets, int m,
                     double* out, bool single, const ParallelFor& parallel_for);
 
+// Adds to velocities.col(j) (m/s) the velocity induced at targets.col(j) (m)
+// by all segments of sources (DirectSegments on Eigen columns).
+// REQUIRES: velocities.cols() == targets.cols(), both packed (outer stride 3).
+void AddSegmentsDirect(const SegmentSet& sources, CoreModel model,
+                       const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                       Eigen::Ref<Eigen::Matrix3Xd> velocities, bool single,
+                       const ParallelFor& parallel_for);
+
 // Adds to out the velocity (1/4 pi) sum alpha x r / |r|^3 of the particles
 // (positions, m; strengths alpha, m^3/s) at the m AoS targets.
 void DirectParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,

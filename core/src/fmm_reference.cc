@@ -46,10 +46,7 @@ void AddInducedVelocityDirectSingle(const SegmentSet& sources, CoreModel model,
                                     const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
                                     Eigen::Ref<Eigen::Matrix3Xd> velocities,
                                     const ParallelFor& parallel_for) {
-  assert(velocities.cols() == targets.cols());
-  assert(targets.outerStride() == 3 && velocities.outerStride() == 3);
-  fmm::DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
-                      velocities.data(), /*single=*/true, parallel_for);
+  fmm::AddSegmentsDirect(sources, model, targets, velocities, /*single=*/true, parallel_for);
 }
 
 void AddParticleVelocityDirect(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
