@@ -41,25 +41,67 @@ ObjectSpec Cable(double tilt_rad) {
   return c;
 }
 
-TEST(Cable, FirstPendulumModeOfTheHangingChain) {
+// Returns omega_1 / sqrt(g / L) of a chain of n uniform rigid links (total
+// mass 1, length L = 1, g = 1) hanging from a frictionless pivot, each link a
+// solid cylinder of radius r (in units of L): the smallest root of the
+// linearized K x = omega^2 M x in the link angles, K_ii = m g l (n - i - 1/2),
+// M = m A^T A + I_link 1 with A_ij the lever of link j on link i's centre
+// (l for j < i, l / 2 for j = i). By power iteration on K^-1 M, whose
+// largest eigenvalue is 1 / omega_1^2 and the next (omega_1 / omega_2)^2
+// ~ 0.2 of it, so 200 iterations converge to round-off. (Plain loops:
+// Eigen's AVX-512 eigensolvers trip GCC 12's false -Wmaybe-uninitialized.)
+double RigidLinkChainCoefficient(int n, double radius) {
+  const double l = 1.0 / n, m = 1.0 / n;
+  auto lever = [&](int i, int j) { return j < i ? l : (j == i ? 0.5 * l : 0.0); };
+  std::vector<std::vector<double>> mass(n, std::vector<double>(n, 0.0));
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k) {
+      for (int i = 0; i < n; ++i) mass[j][k] += m * lever(i, j) * lever(i, k);
+      if (j == k) mass[j][k] += m * (l * l / 12.0 + radius * radius / 4.0);
+    }
+  std::vector<double> x(n, 1.0), y(n);
+  double lambda = 0.0;
+  for (int it = 0; it < 200; ++it) {
+    double norm_y = 0.0, norm_x = 0.0;
+    for (int j = 0; j < n; ++j) {
+      y[j] = 0.0;
+      for (int k = 0; k < n; ++k) y[j] += mass[j][k] * x[k];
+      y[j] /= m * l * (n - j - 0.5);
+      norm_y += y[j] * y[j];
+      norm_x += x[j] * x[j];
+    }
+    lambda = std::sqrt(norm_y / norm_x);
+    for (int j = 0; j < n; ++j) x[j] = y[j] / std::sqrt(norm_y);
+  }
+  return 1.0 / std::sqrt(lambda);
+}
+
+// Releases the 10 ft, 1 cm, 1 kg cable of `links` links from a rigid tilt
+// (rad) in still air and returns its measured omega_1 / sqrt(g / L): the
+// horizontal position of the chain's centre of mass (the mean of the link
+// midpoints), dominated by the first mode, is timed at its upward zero
+// crossings (linear interpolation between frames) over 50 s, and the period
+// is the least-squares slope of crossing time against crossing number.
+double MeasuredFirstModeCoefficient(int links, double tilt_rad) {
   auto world = MakeWorld();
   const Eigen::Vector3d hook(0, 0, 10);
   world->SetHook("hook", hook, Eigen::Vector3d::Zero());
+  ObjectSpec c = Cable(tilt_rad);
+  c.cable_segments = links;
   std::string err;
-  ObjectHandle h = world->AddObject(Cable(5.0 * kPi / 180.0), &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = world->AddObject(c, &err);
+  EXPECT_TRUE(h.valid()) << err;
+  if (!h.valid()) return 0.0;
   core::UniformFlow still({0, 0, 0});
   Eigen::Matrix3Xd nodes;
-  // Track the horizontal position of the chain's centre of mass (the mean of
-  // the link midpoints), dominated by the first mode, and time its upward
-  // zero crossings with linear interpolation.
   std::vector<double> crossings;
   double prev_x = 0.0, prev_t = 0.0;
-  for (int f = 0; f < static_cast<int>(25.0 / kFrame); ++f) {
+  for (int f = 0; f < static_cast<int>(50.0 / kFrame); ++f) {
     world->Step(still, kFrame);
-    ASSERT_TRUE(world->CableNodes(h, &nodes));
-    ASSERT_EQ(nodes.cols(), 21);
-    const double x = 0.5 * (nodes.row(0).leftCols(20).mean() + nodes.row(0).rightCols(20).mean());
+    EXPECT_TRUE(world->CableNodes(h, &nodes));
+    EXPECT_EQ(nodes.cols(), links + 1);
+    const double x =
+        0.5 * (nodes.row(0).leftCols(links).mean() + nodes.row(0).rightCols(links).mean());
     const double t = world->time_s();
     if (f > 0 && prev_x < 0.0 && x >= 0.0) {
       crossings.push_back(prev_t + (t - prev_t) * (-prev_x) / (x - prev_x));
@@ -67,19 +109,61 @@ TEST(Cable, FirstPendulumModeOfTheHangingChain) {
     prev_x = x;
     prev_t = t;
   }
-  ASSERT_GE(crossings.size(), 6u);
-  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  // PHYSICS.md: N = 20 uniform rigid links lie between 1.2028 (N = 10) and
-  // 1.2024 (N = 40) times sqrt(g / L); 0.343 Hz for 10 ft. The 2 % allows for
-  // the higher modes a rigid initial tilt also excites (they shift single
-  // crossings, the average over several periods much less) and the still-air
-  // drag of the 1 cm cable.
-  const double f1 = 1.2025 / (2.0 * kPi) * std::sqrt(kG / kLength);
-  EXPECT_NEAR(f1, 0.343, 0.001);
-  RecordProperty("measured_f1_hz", std::to_string(1.0 / period));
-  EXPECT_NEAR(1.0 / period, f1, 0.02 * f1);
   // Still hanging from the hook: the universal and ball joints hold.
   EXPECT_LT((nodes.col(0) - hook).norm(), 1e-4);
+  EXPECT_GE(crossings.size(), 12u);
+  if (crossings.size() < 2) return 0.0;
+  double si = 0, st = 0, sii = 0, sit = 0;
+  const double m = static_cast<double>(crossings.size());
+  for (std::size_t i = 0; i < crossings.size(); ++i) {
+    si += static_cast<double>(i);
+    st += crossings[i];
+    sii += static_cast<double>(i * i);
+    sit += static_cast<double>(i) * crossings[i];
+  }
+  const double period = (m * sit - si * st) / (m * sii - si * si);
+  return 2.0 * kPi / period / std::sqrt(kG / kLength);
+}
+
+TEST(Cable, RigidLinkChainTheoryMatchesThePublishedTable) {
+  // PHYSICS.md (4 decimals): 1.2247 (N = 1), 1.2101 (2), 1.2046 (4),
+  // 1.2028 (10), 1.2024 (40) times sqrt(g / L); the continuous chain
+  // j_0,1 / 2 = 1.2024. 6e-5: the table's rounding.
+  EXPECT_NEAR(RigidLinkChainCoefficient(1, 0.0), 1.2247, 6e-5);
+  EXPECT_NEAR(RigidLinkChainCoefficient(2, 0.0), 1.2101, 6e-5);
+  EXPECT_NEAR(RigidLinkChainCoefficient(4, 0.0), 1.2046, 6e-5);
+  EXPECT_NEAR(RigidLinkChainCoefficient(10, 0.0), 1.2028, 6e-5);
+  EXPECT_NEAR(RigidLinkChainCoefficient(40, 0.0), 1.2024, 6e-5);
+  // The links' own 5 mm radius (in units of L = 3.048 m) changes nothing
+  // at this precision; 20 links give 1.2025: 0.343 Hz for 10 ft.
+  const double c20 = RigidLinkChainCoefficient(20, 0.005 / kLength);
+  EXPECT_NEAR(c20, 1.2025, 6e-5);
+  EXPECT_NEAR(c20 / (2.0 * kPi) * std::sqrt(kG / kLength), 0.343, 0.0005);
+}
+
+TEST(Cable, FirstPendulumModeOfTheHangingChain) {
+  // The simulated cable is a chain of rigid links, so its first mode must
+  // be that chain's, and it must tell 20 links from 4 and from one rigid
+  // rod: 1.2025 vs 1.2046 (+0.17 %) vs 1.2247 (+1.85 %). Each is released
+  // from a 2 deg tilt and measured against the theory for its own N.
+  // 0.03 % (measured -0.006 / -0.012 / -0.006 % for 1 / 4 / 20 links) is a
+  // sixth of the gap between 4 and 20 links and is made of: the finite
+  // amplitude, which lengthens the period by theta_0^2 / 16 = 0.008 % at
+  // 2 deg (a rod's; 5 deg gives 0.04 %, measured); the higher modes a rigid
+  // tilt also excites, which shift single crossings (the least-squares
+  // period over ~17 cycles leaves < 0.01 %; the end-to-end period over 25 s
+  // was 0.17 % off, as far as 4 links are from 20); and the still-air drag
+  // of the 1 cm cable (damping ratio ~1e-3, frequency shift zeta^2 / 2 <
+  // 1e-6). The ODE sub-step (4.8 ms, omega h = 0.01) adds nothing
+  // measurable (the same at 4x the sub-steps).
+  const double tilt = 2.0 * kPi / 180.0;
+  for (int links : {1, 4, 20}) {
+    const double theory = RigidLinkChainCoefficient(links, 0.005 / kLength);
+    const double measured = MeasuredFirstModeCoefficient(links, tilt);
+    RecordProperty("omega1_coefficient_" + std::to_string(links) + "_links",
+                   std::to_string(measured) + " theory " + std::to_string(theory));
+    EXPECT_NEAR(measured, theory, 3e-4 * theory) << links << " links";
+  }
 }
 
 TEST(Cable, AHookAtOrBelowTheSurfaceIsRejected) {
