@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <memory>
+#include <string>
 
 #include "rw/core/aero_coefficients.h"
 #include "rw/core/flow_field.h"
@@ -51,7 +52,42 @@ double Tilt(const ObjectPose& p) {
 struct SlideResult {
   double displacement;
   double tilt;
+  double wind;     // Wind speed (m/s).
+  double seconds;  // Time the wind blew (s).
 };
+
+// The contacts' compliance: a contact of the default CFM (1e-7) and ERP
+// (0.2) at the default 4.8 ms sub-step is a spring of ERP / (h CFM) = 4e8
+// N/m, so the weights here (<= 600 N, over several contact points) press
+// it in by ~1 um: 10 um bounds it.
+constexpr double kCompliance = 1e-5;
+
+// The box in SlideAt sliding from speed v0 (m/s) on friction mu in a steady
+// wind u (m/s) along x, by the same loads as the threshold: drag
+// q (K2 + 3 cd0) a^2 and roof lift -cp_separated q a^2 at the relative wind
+// q = rho (u - v)^2 / 2, friction mu (W - L), inertia m + C_a rho a^3 (the
+// added mass). Returns the distance (m) and speed (m/s) after `seconds`
+// (fine explicit steps of 10 us: converged to 1e-4).
+struct SlideModel {
+  double distance;
+  double speed;
+};
+SlideModel SlidingCube(double a, double m, double mu, double u, double v0, double seconds) {
+  const core::NewtonianBlendModel model;
+  const double weight = (m - kRho * a * a * a) * kG;
+  const double inertia = m + WorldParams{}.added_mass_coefficient * kRho * a * a * a;
+  double v = v0, x = 0.0;
+  const double dt = 1e-5;
+  for (double t = 0.0; t < seconds; t += dt) {
+    const double q = 0.5 * kRho * (u - v) * (u - v);
+    const double force = q * (model.k2 + 3.0 * model.cd0) * a * a -
+                         mu * (weight + model.cp_separated * q * a * a);
+    v += std::max(force, 0.0) / inertia * dt;
+    x += v * dt;
+  }
+  return {x, v};
+}
+
 SlideResult SlideAt(double wind_factor) {
   // The wind is switched on in one frame: the pressure gradient of air
   // accelerating by U in dt kicks the box by rho V U / m = 0.18 m/s (a real
@@ -80,22 +116,33 @@ SlideResult SlideAt(double wind_factor) {
   ObjectPose p0, p1;
   world->Pose(h, &p0);
   wind.set_velocity({wind_factor * u_slide, 0, 0});
+  const double t0 = world->time_s();
   RunFor(world.get(), wind, 2.0);
   world->Pose(h, &p1);
-  return {p1.position.x() - p0.position.x(), Tilt(p1)};
+  return {p1.position.x() - p0.position.x(), Tilt(p1), wind_factor * u_slide,
+          world->time_s() - t0};
 }
 
 TEST(Contact, BoxSlidesOnlyWhenDragExceedsFriction) {
-  // 5 % below the analytic threshold: static friction holds (the contact's
-  // compliance allows sub-millimetre creep only).
+  // 5 % below the analytic threshold: static friction holds; only the
+  // contacts' compliance and settling move it (measured 2 um).
   const SlideResult below = SlideAt(0.95);
-  EXPECT_LT(std::abs(below.displacement), 2e-3);
+  RecordProperty("creep_below_m", std::to_string(below.displacement));
+  EXPECT_LT(std::abs(below.displacement), 10.0 * kCompliance);
   // 5 % above: the net force is (1.05^2 - 1) mu m g = 0.1025 mu m g, a =
-  // 0.5 m/s^2 at first (less as the box picks up speed), so it slides more
-  // than 0.3 m in 2 s (0.5 a t^2 = 1 m without the relative-wind drop).
+  // 0.5 m/s^2 at first, less as the box picks up speed and the relative
+  // wind drops: the sliding model gives 0.588 m in the 1.98 s (measured
+  // 0.590 m). The net force is a tenth of the drag, so 5 % of the distance
+  // is the drag (or the friction) to 0.5 %.
   const SlideResult above = SlideAt(1.05);
-  EXPECT_GT(above.displacement, 0.3);
-  EXPECT_LT(above.tilt, 0.05);  // Slides, does not tip.
+  const SlideModel expected = SlidingCube(0.5, 10.0, 0.5, above.wind, 0.0, above.seconds);
+  RecordProperty("slide_above_m", std::to_string(above.displacement) + " model " +
+                                      std::to_string(expected.distance));
+  EXPECT_NEAR(above.displacement, expected.distance, 0.05 * expected.distance);
+  // Slides, does not tip (mu = 0.5 < w / h = 1): it leans only by the
+  // contacts' compliance (measured 8e-6 rad); 1e-3 rad is a hundred times
+  // that and 1/800 of the 45 deg at which a cube tips over.
+  EXPECT_LT(above.tilt, 1e-3);
 }
 
 // A tall box (w x d x h = 0.3 x 0.3 x 1.2, wind along x) with high friction
@@ -144,8 +191,10 @@ double TipAt(double wind_factor, double seconds) {
 
 TEST(Contact, TallBoxTipsOnlyWhenAeroMomentExceedsRestoringMoment) {
   // 5 % below (in wind speed, 10 % in moment): stays upright; the compliant
-  // contacts let it lean by well under a degree.
-  EXPECT_LT(TipAt(0.95, 4.0), 0.02);
+  // contacts let it lean (measured 1.2e-4 rad): 2e-3 rad (0.11 deg) is 17
+  // times that and 1/120 of the atan(w / h) = 14 deg past which gravity
+  // tips it on.
+  EXPECT_LT(TipAt(0.95, 4.0), 2e-3);
   // 5 % above: a net moment of 0.1 m g w / 2 = 2.9 N m on an inertia about
   // the edge of m (w^2 + h^2) / 3 = 10.2 kg m^2 starts it; past atan(w / h)
   // = 14 deg gravity helps, so within 6 s it is down (> 60 deg).
@@ -161,10 +210,13 @@ constexpr double kFlatA = 1.0, kFlatB = 1.0, kFlatH = 0.1;
 
 TEST(Contact, RoofSuctionLiftOfAFlatBoxOnTheGround) {
   // Without gravity, the box starts from rest on the ground: after one frame
-  // its momentum is the aerodynamic impulse. A heavy box (1000 kg) moves
-  // 0.06 mm in the frame, so the relative wind and the ground shielding of
-  // its bottom face (placed 0.5 mm up: 1 % of the 5 cm shielding gap) change
-  // by < 1.1 %; tolerance 2 %.
+  // its momentum is the aerodynamic impulse. A heavy box (1000 kg) is
+  // barely moved by it: its bottom face, placed 0.5 mm up (1 % of the 5 cm
+  // shielding gap), is 1 % exposed at the start of the frame and 1.5 % at
+  // its end (the lift raises it by a t^2 / 2 = 0.25 mm), and that share of
+  // its own suction cancels the roof's: the lift is 1-1.5 % below the
+  // shielded value (measured 1.25 %). The box's speed (3 mm/s) changes the
+  // relative wind's q by < 0.03 %: 0.1 % more either side.
   WorldParams params;
   params.gravity_m_s2 = 0.0;
   std::string err;
@@ -186,11 +238,19 @@ TEST(Contact, RoofSuctionLiftOfAFlatBoxOnTheGround) {
   world->Pose(h, &p);
   const core::NewtonianBlendModel model;
   const double lift = -model.cp_separated * q * kFlatA * kFlatB;
-  EXPECT_NEAR(p.velocity.z() * m / kFrame, lift, 0.02 * lift);
-  // Drag: windward face K2 b h, top and side faces cd0 (skin friction).
+  RecordProperty("lift_n", std::to_string(p.velocity.z() * m / kFrame) + " shielded " +
+                              std::to_string(lift));
+  EXPECT_GE(p.velocity.z() * m / kFrame, (1.0 - 0.015 - 0.001) * lift);
+  EXPECT_LE(p.velocity.z() * m / kFrame, (1.0 - 0.01 + 0.001) * lift);
+  // Drag: windward face K2 b h, top and side faces cd0 (skin friction);
+  // the bottom face's 1-1.5 % exposure adds that share of its skin friction
+  // (+0.06 %) and the relative wind falls by < 0.03 %: measured +0.03 %,
+  // asserted within 0.2 %.
   const double drag = q * (model.k2 * kFlatB * kFlatH +
                            model.cd0 * (kFlatA * kFlatB + 2 * kFlatA * kFlatH));
-  EXPECT_NEAR(p.velocity.x() * m / kFrame, drag, 0.02 * drag);
+  RecordProperty("drag_n", std::to_string(p.velocity.x() * m / kFrame) + " analytic " +
+                               std::to_string(drag));
+  EXPECT_NEAR(p.velocity.x() * m / kFrame, drag, 0.002 * drag);
   // The same box in free air (well above the ground): top and bottom suction
   // cancel, no lift (round-off of the symmetric panel sum only).
   ObjectSpec s2 = s;
@@ -254,17 +314,22 @@ double FlatBoxRiseAt(double wind_factor, double* u_off) {
 TEST(Contact, FlatBoxLiftsOffOnlyAboveTheAnalyticSpeed) {
   double u_off = 0.0;
   // 5 % below (10 % in q): it stays on the ground; the compliant contacts
-  // let its centre move by well under a millimetre.
-  EXPECT_LT(FlatBoxRiseAt(0.95, &u_off), 5e-4);
+  // could let its centre move by ~1 um (measured: it never rises).
+  EXPECT_LT(FlatBoxRiseAt(0.95, &u_off), kCompliance);
   RecordProperty("lift_off_speed_m_s", std::to_string(u_off));
   // 5 % above: the net upward force at the start is (1.05^2 - 1) m g ~ 0.1 m g
   // and the box lifts its windward edge. The rise is self-limiting in this
   // model: as the gap opens, the bottom face loses its ground shielding
-  // (linearly over 5 cm) and its own suction cancels the roof's, so the net
-  // 0.1 m g is used up at a windward-edge gap of about 10 % of 5 cm (twice
-  // that at the edge, since the mean gap is half), a centre rise of ~2.5 mm:
-  // assert > 1 mm, clear of the contact compliance (the 0 measured below).
-  EXPECT_GT(FlatBoxRiseAt(1.05, &u_off), 1e-3);
+  // (linearly over 5 cm) and its own suction cancels the roof's, so the
+  // 10 % excess is used up by a mean gap of at most 10 % of 5 cm, 5 mm,
+  // which bounds the centre's rise. Measured 1.07 mm (below that estimate,
+  // which leaves out that the box tips about its leeward edge rather than
+  // heaving): assert 0.5-5 mm, i.e. off the ground by 50 times the bound
+  // of the case below, and self-limited.
+  const double rise = FlatBoxRiseAt(1.05, &u_off);
+  RecordProperty("rise_above_m", std::to_string(rise));
+  EXPECT_GT(rise, 50.0 * kCompliance);
+  EXPECT_LT(rise, 0.1 * WorldParams{}.ground_shield_gap_m);
   // 50 % above (q 2.25 times): the net lift 1.25 m g needs most of the
   // shielding gone: the centre rises by more than 2 cm (half the 5 cm gap
   // less the tilt geometry).
@@ -290,16 +355,32 @@ TEST(Contact, RestIsReportedAndABodyWakesWhenTheFlowChanges) {
   RunFor(world.get(), wind, 2.0);
   world->Pose(h, &p);
   EXPECT_TRUE(p.at_rest);
-  // Resting on its face: centre at half the edge above the ground (within the
-  // contact surface layer of 1 mm plus compliance).
-  EXPECT_NEAR(p.position.z(), 0.25, 2e-3);
+  // Resting on its face: centre at half the edge above the ground, sunk by
+  // no more than the contact surface layer (ODE corrects only the depth
+  // beyond it) plus the compliance (measured 0.15 mm).
+  const double layer = WorldParams{}.contact_surface_layer_m;
+  EXPECT_LE(p.position.z(), 0.25 + kCompliance);
+  EXPECT_GE(p.position.z(), 0.25 - layer - kCompliance);
   // Twice the sliding threshold of SlideAt (11.7 m/s): it moves and is no
-  // longer at rest within a few frames.
-  wind.set_velocity({25.0, 0, 0});
+  // longer at rest within a few frames, at the speed of the sliding model
+  // plus the kick of the air accelerating from 0 to U in one frame
+  // ((1 + C_a) rho V U / (m + C_a rho V) = 0.57 m/s, pressure-gradient force
+  // and added mass): 4.35 m/s after the 5 frames (4.00 without the kick;
+  // measured 4.38). 3 %: the ODE sub-steps' first-order integration of a
+  // drag that falls by ~1 % per sub-step, and the kick spread over the
+  // first frame; less than the kick's 8 %.
+  const double u = 25.0;
+  wind.set_velocity({u, 0, 0});
+  const double t0 = world->time_s();
   RunFor(world.get(), wind, 0.3);
   world->Pose(h, &p);
   EXPECT_FALSE(p.at_rest);
-  EXPECT_GT(p.velocity.x(), 0.1);
+  const double v_rho = kRho * 0.125, c_a = WorldParams{}.added_mass_coefficient;
+  const double kick = (1.0 + c_a) * v_rho * u / (10.0 + c_a * v_rho);
+  const double expected = SlidingCube(0.5, 10.0, 0.5, u, kick, world->time_s() - t0).speed;
+  RecordProperty("woken_speed_m_s", std::to_string(p.velocity.x()) + " model " +
+                                        std::to_string(expected));
+  EXPECT_NEAR(p.velocity.x(), expected, 0.03 * expected);
 }
 
 TEST(Contact, ObjectsFallOffTheEdgeOfAFiniteDeck) {
@@ -328,10 +409,14 @@ TEST(Contact, ObjectsFallOffTheEdgeOfAFiniteDeck) {
   ObjectPose p_on, p_off;
   world->Pose(h_on, &p_on);
   world->Pose(h_off, &p_off);
-  // Resting spheres: centre one radius above their surface (2 mm: layer and
-  // compliance).
-  EXPECT_NEAR(p_on.position.z(), 5.2, 2e-3);
-  EXPECT_NEAR(p_off.position.z(), 0.2, 2e-3);
+  // Resting spheres: centre one radius above their surface, sunk by no more
+  // than the contact surface layer plus the compliance (measured 1.0 mm
+  // both).
+  const double layer = WorldParams{}.contact_surface_layer_m;
+  for (const double z : {p_on.position.z() - 5.0, p_off.position.z()}) {
+    EXPECT_LE(z, 0.2 + kCompliance);
+    EXPECT_GE(z, 0.2 - layer - kCompliance);
+  }
 }
 
 TEST(Contact, BoxesStackAndCollide) {
@@ -354,9 +439,12 @@ TEST(Contact, BoxesStackAndCollide) {
   RunFor(world.get(), still, 3.0);
   ObjectPose p;
   world->Pose(hh, &p);
-  // The upper box rests on the lower one: centre at 0.5 + 0.25 (two contact
-  // layers and compliances: 4 mm).
-  EXPECT_NEAR(p.position.z(), 0.75, 4e-3);
+  // The upper box rests on the lower one: centre at 0.5 + 0.25, sunk by no
+  // more than two contact surface layers (box on ground, box on box) plus
+  // their compliances (measured 1.04 mm).
+  const double layer = WorldParams{}.contact_surface_layer_m;
+  EXPECT_LE(p.position.z(), 0.75 + 2.0 * kCompliance);
+  EXPECT_GE(p.position.z(), 0.75 - 2.0 * layer - 2.0 * kCompliance);
   EXPECT_TRUE(p.at_rest);
 }
 
