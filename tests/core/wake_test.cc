@@ -279,7 +279,10 @@ TEST_F(GroundEffectTest, MaxOutwashDecaysLikeAWallJet) {
   // radial wall jets: U_max ~ r^-n, n = 1.0-1.2 (Poreh, Tsuei & Cermak
   // 1967; O'Bryan's q ~ T / r^2 gives n = 1). The band 0.8-1.5 adds the
   // sampling scatter of a 4 s mean of an unsteady free wake (~10 % per
-  // point, ~0.15 on a slope fitted over ln(2.5) = 0.92).
+  // point, ~0.15 on a slope fitted over ln(2.5) = 0.92). This is the case
+  // m_w (WakeParams::wall_jet_decay_exponent) was tuned on; the same decay
+  // on a case it was not tuned on, with a band from the measured wall jet
+  // and the run's own standard error: wake_wall_jet_test.cc.
   const Outwash& o = *full_;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
