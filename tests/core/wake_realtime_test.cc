@@ -149,7 +149,10 @@ TEST(WakeRealtimeTest, FrameStepHoverMatchesFineStep) {
   // 1.081 vs frame 1.132 v_h (standard errors 0.0003 / 0.002 v_h), so the
   // frame step uses 0.85 of it (1.125 with the per-segment cut of earlier
   // versions).
-  EXPECT_LT(disk_b.mean, -0.9 * vh);  // And in the fine test's band.
+  // And in the band of wake_test.cc's HoverOutOfGroundEffectFollowsMomentumTheory:
+  // momentum theory's v_h with the non-uniform inflow of a tip-vortex-only
+  // wake, 0.9-1.4 v_h.
+  EXPECT_LT(disk_b.mean, -0.9 * vh);
   EXPECT_GT(disk_b.mean, -1.4 * vh);
   EXPECT_NEAR(disk_b.mean, disk_a.mean, 0.06 * vh);
   // Tip-vortex contraction: Landgrebe's 0.78 R scatters +-0.03; the fine
@@ -329,10 +332,13 @@ TEST(WakeRealtimeTest, FrameStepOutwashMatchesFineStep) {
     const double tol = 3.5 * std::hypot(a.standard_error, b.standard_error) + 0.03 * a.mean;
     EXPECT_NEAR(b.mean, a.mean, tol) << "r/R = " << fine.radii_r[ir];
   }
-  // Both decay like a wall jet (the band of wake_test.cc: measured n =
-  // 1.0-1.2, plus the scatter of a 4 s mean), and like each other: within
-  // 0.15 (a 5 % difference of the 4.5 R means against the 2 R ones shifts
-  // the fitted exponent by 0.06; three such).
+  // Both decay like a wall jet (the band of wake_test.cc): measured n =
+  // 1.0-1.2, widened by the scatter of the exponent fitted to a 4 s mean,
+  // whose block standard error is 0.08 for this 2-4.5 R fit of the UH-60A
+  // over 10-14 s (wake_wall_jet_test.cc's harness): 3.5 of them (Student
+  // t, 7 degrees of freedom, 99 %) give 0.73-1.47, rounded to 0.8-1.5.
+  // And like each other: within 0.15 (a 5 % difference of the 4.5 R means
+  // against the 2 R ones shifts the fitted exponent by 0.06; three such).
   const double n_fine = exponent(fine), n_frame = exponent(frame);
   std::printf("outwash decay exponent 2-4.5 R: fine %.3f, frame %.3f\n", n_fine, n_frame);
   EXPECT_GT(n_frame, 0.8);
@@ -433,31 +439,38 @@ TEST(WakeRealtimeTest, MarkersKeepTheirReleaseClock) {
     StepWake(*ref.model, ref.inputs, *ref.state, ev, 7.0 * h);
     ASSERT_EQ(run.state->steps(), 7 * (call + 1));
     ASSERT_EQ(run.state->live_segments_per_filament(), ref.state->live_segments_per_filament());
-    // The time of 7 (call + 1) steps, summed in 2 (call + 1) frame steps.
+    // The time of 7 (call + 1) steps, summed in 2 (call + 1) frame steps:
+    // round-off of up to 24 additions of ~0.04 s (measured 3e-16 s).
     EXPECT_NEAR(run.state->time_s(), 7.0 * (call + 1) * h, 1e-12);
     for (int f = 0; f < run.model->filament_count(); ++f) {
       const WakeModel::Filament& fil = run.model->filaments()[f];
       const Eigen::Vector3d hub(fil.rotor == 0 ? 0.0 : 30.0, 0.0, 7.62);
       const double x = fil.root ? run.model->rotors()[fil.rotor].spec->root_cutout : 1.0;
-      EXPECT_NEAR((run.state->Node(f, 0) - hub).head<2>().norm(), x * kR, 1e-9);
-      EXPECT_NEAR(run.state->Node(f, 0).z(), 7.62, 1e-9);
-      // The blade positions are kinematic: identical to the fine wake's.
+      // Round-off of the blade's trigonometry on 8.18 m (measured 4e-15 m
+      // in radius, 0 in height): 1e-12 m.
+      EXPECT_NEAR((run.state->Node(f, 0) - hub).head<2>().norm(), x * kR, 1e-12);
+      EXPECT_NEAR(run.state->Node(f, 0).z(), 7.62, 1e-12);
+      // The blade positions are kinematic: identical to the fine wake's
+      // (measured bit for bit; 1e-12 m of round-off allowed).
       EXPECT_NEAR((run.state->Node(f, 0) - ref.state->Node(f, 0)).norm(), 0.0, 1e-12);
+      // Ages: k steps of h to round-off (measured 1e-16 s).
       for (int k = 0; k <= run.state->live_segments_per_filament(); ++k)
         EXPECT_NEAR(run.state->NodeAge(f, k), k * h, 1e-12) << "f " << f << " k " << k;
     }
   }
   // The youngest tip marker (released one step before the end, convected
-  // for h = 0.0116 s at ~10-20 m/s) lands where the fine wake's does, to a
-  // small fraction of its segment (2.6 m): the two wakes differ only by the
-  // time discretization of the older wake after 1 s. (Not so the root
+  // for h = 0.0116 s at ~10-20 m/s, i.e. 0.12-0.23 m or 4.5-9 % of its 2.6
+  // m segment) lands where the fine wake's does, to less than that travel:
+  // 4 % of the segment (measured 1.3 %), which a frame step whose first
+  // velocity were wrong by its own size would exceed; the two wakes differ
+  // only by the time discretization of the older wake after 1 s. (Not so the root
   // trailers: their young markers swirl at ~40 m/s about the hub, close to
   // the root vortices of the other blades, and the frame step's
   // extrapolated young wake puts them 0.3-0.7 m from the fine wake's.)
   for (int f = 0; f < run.model->filament_count(); ++f) {
     if (run.model->filaments()[f].root) continue;
     const double d = (run.state->Node(f, 1) - ref.state->Node(f, 1)).norm();
-    EXPECT_LT(d, 0.1 * (run.state->Node(f, 1) - run.state->Node(f, 0)).norm()) << "f " << f;
+    EXPECT_LT(d, 0.04 * (run.state->Node(f, 1) - run.state->Node(f, 0)).norm()) << "f " << f;
   }
 }
 
