@@ -171,7 +171,11 @@ TEST(Rotorwash, Figure10BoxesInTheUh60aOutwash) {
   }
   // The lightest tips and is blown far outward along the ground (the outwash
   // force on the 0.56 m^2 face, 2 q A = 200 N at 17.5 m/s, is 20 times its
-  // weight).
+  // weight). Tipped: past its balance angle atan(w / h) = 18.4 deg gravity
+  // completes the fall onto a face, 90 deg (measured 90.1 deg), so 80 deg
+  // says it fell rather than leaned. Blown out: beyond 22 m, 4 m inside the
+  // wake's 26 m reach (measured 18.5 m from its 12 m spot: it is carried
+  // past the reach, see above).
   EXPECT_GT(o[0].max_tilt, 80.0 * kPi / 180.0);
   EXPECT_GT(o[0].radial_gain, 10.0);
   // The reference design has its lightest box thrown into the air; at 1 kg
@@ -223,15 +227,22 @@ TEST(Rotorwash, Figure10BoxesInTheUh60aOutwash) {
   EXPECT_LT(o[0].max_clearance, 0.05);
   EXPECT_LT(o[0].max_rise, 0.074);
   // The 60 kg box tips over (the aerodynamic moment about its leeward edge
-  // beats m g w / 2 = 90 N m) and comes to rest lying near its spot: lying
-  // down, its restoring moment is three times larger and friction holds it.
+  // beats m g w / 2 = 90 N m; 80 deg as for the 1 kg box, measured 90.3
+  // deg) and comes to rest lying near its spot: lying down, its restoring
+  // moment is three times larger and friction holds it. Falling over its
+  // leeward edge moves its centre by (w + h) / 2 = 0.61 m; allow a box
+  // width (0.3 m) either side for sliding or rocking while it falls
+  // (measured 0.63 m).
   EXPECT_GT(o[1].max_tilt, 80.0 * kPi / 180.0);
-  EXPECT_LT(o[1].displacement, 2.0);
+  EXPECT_NEAR(o[1].displacement, 0.5 * (0.3048 + 0.9144), 0.3048);
   EXPECT_TRUE(o[1].at_rest);
-  // 150 kg: m g w / 2 = 224 N m is not reached; it stays upright (a few
-  // degrees of rocking at most) where it stood.
-  EXPECT_LT(o[2].max_tilt, 10.0 * kPi / 180.0);
-  EXPECT_LT(o[2].displacement, 0.1);
+  // 150 kg: m g w / 2 = 224 N m is not reached; it stays upright where it
+  // stood, leaning only by the contacts' compliance (measured 0.06 deg;
+  // 1 deg is 17 times that and 1/18 of the 18.4 deg balance angle), and
+  // friction, mu m g = 880 N against ~200 N of outwash force, holds it:
+  // it moves by the compliance and that lean only (measured 0.5 mm; 1 cm).
+  EXPECT_LT(o[2].max_tilt, 1.0 * kPi / 180.0);
+  EXPECT_LT(o[2].displacement, 0.01);
   EXPECT_TRUE(o[2].at_rest);
 }
 
@@ -271,7 +282,8 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
                    "max_clearance_inside_m " + std::to_string(o[i].max_clearance_inside) +
                        " max_clearance_m " + std::to_string(o[i].max_clearance) + " flights " +
                        std::to_string(o[i].flights) + " rebounds " +
-                       std::to_string(o[i].rebounds));
+                       std::to_string(o[i].rebounds) + " displacement_m " +
+                       std::to_string(o[i].displacement));
     // Thrown into the air: its lowest corner above kThrownClearance (tipping
     // over an edge keeps that edge on the ground: it lifts the centre 2.5
     // cm, not the lowest corner).
@@ -279,7 +291,9 @@ TEST(Rotorwash, Figure10LightestBoxIsThrownIntoTheAirAndBounces) {
     // Bounces: thrown, it lands (corner below 0.5 cm) and leaves the ground
     // again (above 2 cm: beyond the contact's compliance).
     if (o[i].rebounds >= 1) ++bounced;
-    // Every one of them leaves its spot: the wash carries it outward.
+    // Every one of them leaves its spot: the wash carries it outward, by
+    // more than 5 m (16 box widths; tipping over in place moves a box by
+    // 0.61 m, see the 60 kg box above; measured 12.8-27.5 m).
     EXPECT_GT(o[i].displacement, 5.0) << "box " << i;
   }
   // Thrown: 10-16 of 16 over the set-ups above (6 without the two forces):
