@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rw/core/wake.h"
+#include "support/fit.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
 #include "support/uh60a_wake.h"
@@ -299,20 +300,15 @@ TEST(WakeRealtimeTest, FrameStepOutwashMatchesFineStep) {
   const double vh = Vh();
   // Decay exponent -d ln U / d ln r over 2-4.5 R (least squares).
   auto exponent = [&](const IgeResult& r) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
+    std::vector<double> x, y;
     for (std::size_t ir = 0; ir < r.radii_r.size(); ++ir) {
       if (r.radii_r[ir] < 2.0) continue;
       double mean = 0.0;
       for (double v : r.max_series[ir]) mean += v / static_cast<double>(r.max_series[ir].size());
-      const double x = std::log(r.radii_r[ir]), y = std::log(mean);
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      sxy += x * y;
-      ++n;
+      x.push_back(std::log(r.radii_r[ir]));
+      y.push_back(std::log(mean));
     }
-    return -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+    return -test::LeastSquaresSlope(x, y);
   };
   for (std::size_t ir = 0; ir < fine.radii_r.size(); ++ir) {
     // 8 blocks of 8 frames (0.47 s, several wall-jet vortex passages: block

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rw/core/biot_savart.h"
+#include "support/fit.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
 #include "support/uh60a_wake.h"
@@ -284,18 +285,13 @@ TEST_F(GroundEffectTest, MaxOutwashDecaysLikeAWallJet) {
   // on a case it was not tuned on, with a band from the measured wall jet
   // and the run's own standard error: wake_wall_jet_test.cc.
   const Outwash& o = *full_;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
+  std::vector<double> x, y;
   for (std::size_t ir = 0; ir < o.radii_r.size(); ++ir) {
     if (o.radii_r[ir] < 2.0) continue;
-    const double x = std::log(o.radii_r[ir]), y = std::log(o.MaxOverHeight(static_cast<int>(ir)));
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-    ++n;
+    x.push_back(std::log(o.radii_r[ir]));
+    y.push_back(std::log(o.MaxOverHeight(static_cast<int>(ir))));
   }
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double slope = test::LeastSquaresSlope(x, y);
   RecordProperty("decay_exponent", std::to_string(-slope));
   std::printf("outwash decay exponent 2-5 R: %.3f; U_max(3 R) = %.3f v_h\n", -slope,
               o.MaxOverHeight(3) / Vh());

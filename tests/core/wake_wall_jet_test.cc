@@ -10,13 +10,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "rw/core/multipole.h"
 #include "rw/core/wake.h"
+#include "support/fit.h"
 #include "support/test_parallel.h"
 
 namespace rw::core {
@@ -74,18 +74,13 @@ struct WallJet {
   // Returns -d ln U_max / d ln r over 2-5 R (least squares) of the means
   // over frames [begin, end).
   double Exponent(int begin, int end, double r_max = 5.0) const {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
+    std::vector<double> x, y;
     for (std::size_t ir = 0; ir < radii_r.size(); ++ir) {
       if (radii_r[ir] < 2.0 || radii_r[ir] > r_max + 1e-9) continue;
-      const double x = std::log(radii_r[ir]), y = std::log(MaxMean(static_cast<int>(ir), begin, end));
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      sxy += x * y;
-      ++n;
+      x.push_back(std::log(radii_r[ir]));
+      y.push_back(std::log(MaxMean(static_cast<int>(ir), begin, end)));
     }
-    return -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+    return -test::LeastSquaresSlope(x, y);
   }
   int frames() const { return static_cast<int>(series[0][0].size()); }
 };
@@ -96,7 +91,6 @@ WallJet RunWallJet(const AircraftType& type, double hub, double duration, double
   WallJet o;
   o.v_h = HoverInducedVelocity(type.default_gross_weight_n, r, 1.225);
   WakeParams p;
-  if (const char* e = std::getenv("WJ_MW")) p.wall_jet_decay_exponent = std::atof(e);
   p.azimuth_step_rad = kPi / 6.0;  // wake_test.cc's ground-effect fixture.
   p.turns = std::min(60.0, TurnsToReach(rotor, p, hub, o.v_h, 5.0 * r));
   std::string err;

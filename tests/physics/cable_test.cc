@@ -12,6 +12,7 @@
 #include "rw/core/aero_coefficients.h"
 #include "rw/core/flow_field.h"
 #include "rw/physics/world.h"
+#include "support/fit.h"
 
 namespace rw::physics {
 namespace {
@@ -113,15 +114,9 @@ double MeasuredFirstModeCoefficient(int links, double tilt_rad) {
   EXPECT_LT((nodes.col(0) - hook).norm(), 1e-4);
   EXPECT_GE(crossings.size(), 12u);
   if (crossings.size() < 2) return 0.0;
-  double si = 0, st = 0, sii = 0, sit = 0;
-  const double m = static_cast<double>(crossings.size());
-  for (std::size_t i = 0; i < crossings.size(); ++i) {
-    si += static_cast<double>(i);
-    st += crossings[i];
-    sii += static_cast<double>(i * i);
-    sit += static_cast<double>(i) * crossings[i];
-  }
-  const double period = (m * sit - si * st) / (m * sii - si * si);
+  std::vector<double> index(crossings.size());
+  for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<double>(i);
+  const double period = test::LeastSquaresSlope(index, crossings);
   return 2.0 * kPi / period / std::sqrt(kG / kLength);
 }
 
