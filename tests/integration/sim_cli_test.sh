@@ -38,12 +38,12 @@ printf 'ground: {deck_height_m: 2.0}\n' > "$work/deck2.yaml"
 out="$work/out"
 base="--aircraft UH-60A --hub 0,0,7.62 --duration 0.5 --warmup 1.5 --out $out"
 
-expect_error "--aircraft is required" --hub 0,0,7.62 --objects "$work/good.yaml" --duration 1 --out "$out"
+expect_error "missing required flag --aircraft" --hub 0,0,7.62 --objects "$work/good.yaml" --duration 1 --out "$out"
 expect_error "unknown aircraft type \"UH-99\"" --aircraft UH-99 --hub 0,0,7.62 \
   --objects "$work/good.yaml" --duration 1 --out "$out"
-expect_error "--duration must be a number > 0" --aircraft UH-60A --hub 0,0,7.62 \
+expect_error "--duration must be > 0 s (got -1)" --aircraft UH-60A --hub 0,0,7.62 \
   --objects "$work/good.yaml" --duration -1 --out "$out"
-expect_error "--hub must be X,Y,Z" --aircraft UH-60A --hub 0,7.62 \
+expect_error "--hub needs 3 comma-separated numbers X,Y,Z" --aircraft UH-60A --hub 0,7.62 \
   --objects "$work/good.yaml" --duration 1 --out "$out"
 expect_error "crate" $base --objects "$work/negative_mass.yaml"
 expect_error "mass_kg" $base --objects "$work/negative_mass.yaml"
@@ -51,13 +51,14 @@ expect_error "'erp' must be in [0, 1]" $base --objects "$work/good.yaml" --physi
 expect_error "person.mass_kg: must be a finite number" $base --objects "$work/good.yaml" \
   --hazard "$work/bad_hazard.yaml"
 expect_error "cannot open" $base --objects "$work/good.yaml" --physics "$work/missing.yaml"
-expect_error "--azimuth-step-deg must be a number in (0, 90]" $base --objects "$work/good.yaml" \
+expect_error "--azimuth-step-deg must be in (0, 90] deg" $base --objects "$work/good.yaml" \
   --azimuth-step-deg 0
-expect_error "--frame-step must be an integer in 1..64" $base --objects "$work/good.yaml" --frame-step 2.5
-expect_error "--root-trailer must be 0 or 1" $base --objects "$work/good.yaml" --root-trailer yes
-expect_error "option --frame-step given twice" $base --objects "$work/good.yaml" \
-  --frame-step 5 --frame-step 1
-expect_error "option --physics needs a non-empty value" $base --objects "$work/good.yaml" --physics ""
+expect_error "--release-steps-per-convection-step must be an integer in 0..64" $base --objects "$work/good.yaml" \
+  --release-steps-per-convection-step 2.5
+expect_error "--root-trailer must be an integer in 0..1" $base --objects "$work/good.yaml" --root-trailer yes
+expect_error "--release-steps-per-convection-step is given twice" $base --objects "$work/good.yaml" \
+  --release-steps-per-convection-step 5 --release-steps-per-convection-step 1
+expect_error "--physics needs a non-empty value" $base --objects "$work/good.yaml" --physics ""
 # The physics config's deck (2 m) applies unless --deck-height overrides it.
 expect_error "hub must be above the deck" --aircraft UH-60A --hub 0,0,1.5 --duration 0.5 \
   --out "$out" --objects "$work/good.yaml" --physics "$work/deck2.yaml"
@@ -65,7 +66,7 @@ expect_error "hub must be above the deck" --aircraft UH-60A --hub 0,0,1.5 --dura
 # A good run with the shipped configs and the hazard grid, the wake run as a
 # real-time server would (one convection step per frame).
 if ! "$tool" $base --objects "$work/good.yaml" --physics "$src/config/physics.yaml" \
-    --hazard "$src/config/hazard.yaml" --frame-step 5 > "$work/stdout" 2> "$work/stderr"; then
+    --hazard "$src/config/hazard.yaml" --release-steps-per-convection-step 5 > "$work/stdout" 2> "$work/stderr"; then
   fail "good run failed: $(cat "$work/stderr")"
 else
   grep -qF "physics config $src/config/physics.yaml" "$work/stderr" ||

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> given;
   if (rw::core::Status s = rw::server::ParseFlags(Flags(&opt), {argv + 1, argv + argc}, &given);
       !s.ok()) {
-    std::fprintf(stderr, "rotorwash-sim: error: %s (see --help)\n", s.message().c_str());
+    std::fprintf(stderr, "rotorwash-sim: error: %s\n", s.message().c_str());
     return kExitBadInput;
   }
   if (opt.help) {
