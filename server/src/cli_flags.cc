@@ -13,34 +13,13 @@ namespace {
 
 using core::Status;
 
-std::string Trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const size_t e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 // Parses a whole string as a finite double; returns false with a reason.
 bool ParseFinite(const std::string& text, double* out, std::string* why) {
-  const std::string t = Trim(text);
-  if (t.empty()) {
-    *why = "is empty";
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size()) {
-    *why = "\"" + t + "\" is not a number";
-    return false;
-  }
-  if (!std::isfinite(v)) {
-    *why = "\"" + t + "\" is not a finite number";
-    return false;
-  }
-  *out = v;
-  return true;
+  const Status s = ParseFiniteNumber(text, out);
+  if (!s.ok()) *why = s.message();
+  return s.ok();
 }
+
 
 std::string WithUnit(double v, const std::string& unit) {
   return FormatNumber(v) + (unit.empty() ? "" : " " + unit);
@@ -84,7 +63,7 @@ Status Store(const FlagSpec& f, const std::string& value) {
     return Status::Ok();
   }
   if (int* const* i = std::get_if<int*>(&f.target)) {
-    const std::string t = Trim(value);
+    const std::string t = TrimBlanks(value);
     long v = 0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) {
@@ -145,6 +124,25 @@ std::string DefaultText(const FlagSpec& f) {
 }
 
 }  // namespace
+
+std::string TrimBlanks(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+core::Status ParseFiniteNumber(const std::string& text, double* out) {
+  const std::string t = TrimBlanks(text);
+  if (t.empty()) return Status::Error("is empty");
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size()) return Status::Error("\"" + t + "\" is not a number");
+  if (!std::isfinite(v)) return Status::Error("\"" + t + "\" is not a finite number");
+  *out = v;
+  return Status::Ok();
+}
 
 std::string FormatNumber(double v) {
   char buf[64];

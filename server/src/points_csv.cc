@@ -1,6 +1,8 @@
 // The points CSV reader (rw/server/points_csv.h).
 #include "rw/server/points_csv.h"
 
+#include "rw/server/cli_flags.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -15,13 +17,6 @@ namespace {
 
 using core::Status;
 
-std::string Trim(const std::string& s) {
-  const size_t b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const size_t e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string> SplitCommas(const std::string& s) {
   std::vector<std::string> fields;
   size_t start = 0;
@@ -32,27 +27,6 @@ std::vector<std::string> SplitCommas(const std::string& s) {
     start = c + 1;
   }
   return fields;
-}
-
-bool ParseFinite(const std::string& text, double* out, std::string* why) {
-  const std::string t = Trim(text);
-  if (t.empty()) {
-    *why = "is empty";
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size()) {
-    *why = "\"" + t + "\" is not a number";
-    return false;
-  }
-  if (!std::isfinite(v)) {
-    *why = "\"" + t + "\" is not a finite number";
-    return false;
-  }
-  *out = v;
-  return true;
 }
 
 }  // namespace
@@ -68,12 +42,12 @@ core::Status ReadPointsCsv(std::istream& in, const std::string& source_name,
   };
   while (std::getline(in, line)) {
     ++line_number;
-    const std::string t = Trim(line);
+    const std::string t = TrimBlanks(line);
     if (t.empty() || t[0] == '#') continue;
     const std::vector<std::string> fields = SplitCommas(t);
     if (!have_header) {
-      if (fields.size() != 3 || Trim(fields[0]) != "x" || Trim(fields[1]) != "y" ||
-          Trim(fields[2]) != "z") {
+      if (fields.size() != 3 || TrimBlanks(fields[0]) != "x" || TrimBlanks(fields[1]) != "y" ||
+          TrimBlanks(fields[2]) != "z") {
         return fail("expected the header \"x,y,z\", got \"" + t + "\"");
       }
       have_header = true;
@@ -86,8 +60,9 @@ core::Status ReadPointsCsv(std::istream& in, const std::string& source_name,
     Eigen::Vector3d p;
     static const char* kNames[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
-      std::string why;
-      if (!ParseFinite(fields[i], &p[i], &why)) return fail(std::string(kNames[i]) + " " + why);
+      if (Status s = ParseFiniteNumber(fields[i], &p[i]); !s.ok()) {
+        return fail(std::string(kNames[i]) + " " + s.message());
+      }
     }
     rows.push_back(p);
   }

@@ -59,6 +59,14 @@ std::string FlagsUsage(const std::vector<FlagSpec>& flags);
 // Returns true if name is in given.
 bool FlagGiven(const std::vector<std::string>& given, const std::string& name);
 
+// Parses the whole of text (white space around it allowed) as a finite
+// number; the error says why not, without naming a field ("is empty",
+// "\"2s\" is not a number", "\"nan\" is not a finite number").
+core::Status ParseFiniteNumber(const std::string& text, double* out);
+
+// Returns text without the blanks (space, tab, CR) around it.
+std::string TrimBlanks(const std::string& text);
+
 // Formats a number for messages, with enough digits (10) to see what was read.
 std::string FormatNumber(double v);
 
