@@ -19,3 +19,27 @@ if(TARGET rotorwash-sim)
                    ${CMAKE_CURRENT_BINARY_DIR}/sim_cli)
   set_tests_properties(integration_sim_cli PROPERTIES TIMEOUT 120)
 endif()
+
+# Scripted-station tests (issue 10): the real rotorwashd and rotorwash-station
+# processes over the loopback DDS profile (config/dds/loopback.xml), each test
+# on its own domain id in 100..160 so that tests running in parallel never
+# see each other. Each test is a python3 driver (station_harness.py) run as
+#   python3 TEST.py BIN_DIR SOURCE_DIR WORK_DIR DOMAIN_ID
+find_package(Python3 COMPONENTS Interpreter)
+# rw_station_test(<name> <domain id> <timeout s> [NEEDS_DAEMON]).
+function(rw_station_test name domain timeout)
+  cmake_parse_arguments(ARG "NEEDS_DAEMON" "" "" ${ARGN})
+  if(NOT Python3_Interpreter_FOUND OR NOT TARGET rotorwash-station)
+    return()
+  endif()
+  if(ARG_NEEDS_DAEMON AND NOT TARGET rotorwashd)
+    return()
+  endif()
+  add_test(NAME integration_${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.py
+                   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain})
+  set_tests_properties(integration_${name} PROPERTIES TIMEOUT ${timeout} LABELS station)
+endfunction()
+
+rw_station_test(station_selftest 100 90)

@@ -1,0 +1,89 @@
+// The station's player: runs a Script's steps in order, publishing the
+// scripted aircraft and persons every tick, the one-off and repeated samples
+// of publish steps, and waiting for the daemon where the script says so.
+//
+// Time: in driven clock, tick k carries sim_time = start_time_s + k / rate_hz
+// (exact, no accumulated rounding); ticks are paced by the wall clock
+// (wall_rate_hz) or, with lockstep, by the daemon: tick k is sent once the
+// daemon's outputs have reached tick k-1 (less one daemon frame period).
+// While the player waits in driven clock it re-sends the current tick's
+// aircraft and persons (same sim_time) at rate_hz, so the daemon's 0.25 s
+// silence timer never fires unless the script silences an aircraft. In
+// realtime clock tick k is sent at wall time start + k / rate_hz and sim_time
+// is that wall time since the start; ticks missed during a pause are skipped.
+//
+// Thread safety: Run is called once, from one thread.
+#ifndef RW_STATION_PLAYER_H_
+#define RW_STATION_PLAYER_H_
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "recorder.h"
+#include "rw/core/status.h"
+#include "script.h"
+#include "station_dds.h"
+
+namespace rw::station {
+
+// Returns the AircraftState of scripted aircraft a at sim time t (its
+// keyframes interpolated; velocities are the interpolant's derivatives;
+// before the first and after the last keyframe it holds still).
+rotorwash::AircraftState SampleAircraft(const AircraftScript& a, double t);
+
+class Player {
+ public:
+  // All pointers must outlive the player. stop is set by a signal handler.
+  Player(const Script& script, StationDds* dds, Recorder* recorder, const std::atomic<bool>* stop);
+
+  // Runs the script. Returns OK when it ends, or the runtime failure (a wait
+  // timed out, a command failed, DDS refused a write, a signal arrived).
+  core::Status Run();
+
+  // Returns true if the script ended with `end: {crash: true}`.
+  bool crashed() const { return crashed_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  double TickTime(long long k) const { return script_.start_time_s + k / script_.rate_hz; }
+  // Publishes the aircraft, persons and repeated samples of tick k.
+  core::Status Tick(long long k);
+  // Re-sends the current tick's aircraft and persons (driven-clock waits).
+  core::Status Republish();
+  // Sends the next tick when it is due: paced by the wall clock, by the
+  // daemon (lockstep) or, in realtime, by the wall slot. Returns after at
+  // most until (a wall time), possibly without ticking.
+  core::Status NextTick(Clock::time_point until);
+  // Ticks until sim_time reaches target (s).
+  core::Status AdvanceTo(double target, int line);
+  core::Status Wait(const WaitCondition& w, int step, int line);
+  bool LockstepReached(const Observed& o, long long k) const;
+  core::Status RunStep(const Step& s, int index, bool* end);
+  core::Status Interrupted() const;
+
+  const Script& script_;
+  StationDds* dds_;
+  Recorder* recorder_;
+  const std::atomic<bool>* stop_;
+  Clock::time_point wall_start_;
+  long long tick_ = -1;                 // Last tick sent (-1: none).
+  Clock::time_point last_tick_wall_;
+  Clock::time_point last_send_wall_;    // Last tick or re-send.
+  std::set<std::string> silenced_;      // Aircraft not published.
+  std::map<std::string, rotorwash::PersonnelState> personnel_;
+  struct Repeat {
+    RawSample sample;
+    int remaining;
+  };
+  std::vector<Repeat> repeats_;
+  bool crashed_ = false;
+};
+
+}  // namespace rw::station
+
+#endif  // RW_STATION_PLAYER_H_

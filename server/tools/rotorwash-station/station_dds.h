@@ -1,0 +1,58 @@
+// The station's DDS side: one participant from the XML profile, a writer for
+// every input topic and a reader for every output topic of the ICD, with the
+// QoS of the ICD table (rw/server/icd_topics.h, station role). Readers hand
+// every sample (and every dispose / unregister) to the Recorder.
+//
+// Thread safety: Write*, Dispose and Matched are called from the player
+// thread; the readers' listeners run on Fast DDS threads and only call the
+// Recorder.
+#ifndef RW_STATION_STATION_DDS_H_
+#define RW_STATION_STATION_DDS_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "recorder.h"
+#include "rw/core/status.h"
+#include "script.h"
+
+namespace rw::station {
+
+class StationDds {
+ public:
+  struct Options {
+    std::string profile_path;  // Fast DDS XML profile file.
+    uint32_t domain_id = 0;    // DDS domain id (0..232).
+    bool record_inputs = false;  // Also read the input topics (other stations' writes).
+  };
+
+  // Creates the participant and every entity. recorder must outlive the
+  // returned object. Fails naming the profile, domain or topic.
+  static core::Result<std::unique_ptr<StationDds>> Create(const Options& options,
+                                                          Recorder* recorder);
+  // Deletes every entity (the writers unregister and dispose their instances).
+  ~StationDds();
+  StationDds(const StationDds&) = delete;
+  StationDds& operator=(const StationDds&) = delete;
+
+  // Writes one sample of its topic. Fails if Fast DDS refuses it.
+  core::Status Write(const RawSample& sample);
+  // Disposes instance key of topic.
+  core::Status Dispose(InputTopic topic, const std::string& key);
+  // Returns the number of readers matched by the writer of topic.
+  int Matched(InputTopic topic) const;
+  // Leaks the participant on purpose, so that its destructor does not clean up
+  // (a crashing station's instances are not disposed).
+  void Abandon() { abandoned_ = true; }
+
+ private:
+  StationDds() = default;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  bool abandoned_ = false;
+};
+
+}  // namespace rw::station
+
+#endif  // RW_STATION_STATION_DDS_H_

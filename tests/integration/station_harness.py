@@ -1,0 +1,162 @@
+"""Helpers of the station integration tests: start the real rotorwashd and
+rotorwash-station processes on one DDS domain over the loopback profile, wait
+for them, read their recordings, and collect failures.
+
+A test script is run by ctest as
+    python3 TEST.py BIN_DIR SOURCE_DIR WORK_DIR DOMAIN_ID
+and uses:
+    h = Harness()                 # parses argv, cleans WORK_DIR
+    d = h.start_daemon(config)    # rotorwashd --config ... --domain ...
+    rc = h.station("name", script_text)        # runs to its end
+    p = h.start_station("name", script_text)   # in the background
+    poses = h.read("name", "object_pose")      # list of dicts
+    h.check(cond, "message"); h.finish()
+Every process gets RW_DDS_PROFILE=<source>/config/dds/loopback.xml (no
+multicast, 127.0.0.1 only) and is killed at exit if still running.
+"""
+import atexit
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+
+class Harness:
+    def __init__(self):
+        if len(sys.argv) != 5:
+            sys.exit("usage: %s BIN_DIR SOURCE_DIR WORK_DIR DOMAIN_ID" % sys.argv[0])
+        self.bin_dir, self.source_dir, self.work, domain = sys.argv[1:5]
+        self.domain = int(domain)
+        self.name = os.path.basename(sys.argv[0])
+        shutil.rmtree(self.work, ignore_errors=True)
+        os.makedirs(self.work)
+        self.profile = os.path.join(self.source_dir, "config", "dds", "loopback.xml")
+        self.env = dict(os.environ)
+        self.env["RW_DDS_PROFILE"] = self.profile
+        self.env["RW_CONFIG_DIR"] = os.path.join(self.source_dir, "config")
+        self.failures = []
+        self.procs = []
+        self.t0 = time.monotonic()
+        atexit.register(self._kill_all)
+
+    # -- processes --------------------------------------------------------
+    def path(self, *parts):
+        return os.path.join(self.work, *parts)
+
+    def log(self, msg):
+        print("[%6.2f s] %s" % (time.monotonic() - self.t0, msg), flush=True)
+
+    def _popen(self, name, argv):
+        out = open(self.path(name + ".out"), "w")
+        err = open(self.path(name + ".err"), "w")
+        self.log("start %s: %s" % (name, " ".join(argv)))
+        p = subprocess.Popen(argv, stdout=out, stderr=err, env=self.env, cwd=self.work)
+        p.rw_name = name
+        self.procs.append(p)
+        return p
+
+    def write(self, name, text):
+        path = self.path(name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def start_daemon(self, config_text, name="daemon", extra=()):
+        """Starts rotorwashd with the config (YAML text) on the test's domain."""
+        config = self.write(name + ".yaml", config_text)
+        argv = [os.path.join(self.bin_dir, "rotorwashd"), "--config", config,
+                "--dds-profile", self.profile, "--domain", str(self.domain)] + list(extra)
+        return self._popen(name, argv)
+
+    def start_station(self, name, script_text, extra=()):
+        """Starts rotorwash-station on the script (YAML text), recording to WORK/name/."""
+        script = self.write(name + ".script.yaml", script_text)
+        argv = [os.path.join(self.bin_dir, "rotorwash-station"), "run", script,
+                "--record", self.path(name), "--domain", str(self.domain),
+                "--dds-profile", self.profile] + list(extra)
+        return self._popen(name, argv)
+
+    def wait(self, p, timeout):
+        """Waits for process p; returns its exit code (None if it timed out)."""
+        try:
+            rc = p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.fail("%s did not exit within %.0f s" % (p.rw_name, timeout))
+            p.kill()
+            p.wait()
+            return None
+        self.log("%s exited %d" % (p.rw_name, rc))
+        return rc
+
+    def station(self, name, script_text, extra=(), timeout=60, want_rc=0):
+        """Runs a station to its end; checks its exit code."""
+        p = self.start_station(name, script_text, extra)
+        rc = self.wait(p, timeout)
+        if want_rc is not None and rc != want_rc:
+            self.fail("%s exited %s (want %d): %s" % (name, rc, want_rc, self.tail(name + ".err")))
+        return rc
+
+    def stop(self, p, sig=signal.SIGTERM, timeout=5):
+        """Sends sig to p and waits; returns its exit code (None on timeout)."""
+        if p.poll() is None:
+            p.send_signal(sig)
+        return self.wait(p, timeout)
+
+    def _kill_all(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+
+    def tail(self, name, n=20):
+        try:
+            with open(self.path(name)) as f:
+                return "".join(f.readlines()[-n:])
+        except OSError:
+            return "(no %s)" % name
+
+    # -- recordings -------------------------------------------------------
+    def read(self, station, topic, alive_only=True):
+        """Returns the recorded samples of topic (dicts), in receive order."""
+        path = self.path(station, topic + ".jsonl")
+        out = []
+        try:
+            with open(path) as f:
+                for line in f:
+                    line = line.strip()
+                    if not line:
+                        continue
+                    d = json.loads(line)
+                    if alive_only and d.get("sample", "alive") != "alive":
+                        continue
+                    out.append(d)
+        except OSError:
+            self.fail("no recording %s" % path)
+        return out
+
+    # -- results ----------------------------------------------------------
+    def check(self, cond, msg):
+        if cond:
+            self.log("ok: " + msg)
+        else:
+            self.fail(msg)
+        return cond
+
+    def fail(self, msg):
+        self.log("FAIL: " + msg)
+        self.failures.append(msg)
+
+    def finish(self):
+        self._kill_all()
+        if self.failures:
+            print("%s: %d failure(s):" % (self.name, len(self.failures)))
+            for f in self.failures:
+                print("  - " + f)
+            for p in self.procs:
+                print("---- %s stderr (tail) ----\n%s" % (p.rw_name, self.tail(p.rw_name + ".err")))
+            sys.exit(1)
+        print("%s: passed in %.1f s" % (self.name, time.monotonic() - self.t0))
+        sys.exit(0)
