@@ -1,0 +1,127 @@
+// The ICD's topic table (../shared/ICD.md, "Topics stations publish" and
+// "Topics rotorwashd publishes") in one place: every topic's name, type,
+// direction and QoS, the DataWriterQos / DataReaderQos each side uses, and
+// helpers that register the ICD types and create the topics on a
+// participant. The daemon and every station (rotorwash-station, the tests)
+// use this table, so the two sides cannot drift apart.
+//
+// QoS rules (ICD "QoS notes"):
+// - A writer offers exactly what the table says (reliability, durability,
+//   history, and the 0.25 s deadline of aircraft_state).
+// - A reader requests no more than the table says. The daemon's
+//   aircraft_state reader is best effort and requests no DDS deadline (the
+//   daemon detects a silent aircraft with its own timer), so a station that
+//   offers no deadline still matches. Station readers of the daemon's output
+//   topics request what the table offers.
+// - Data sharing is off on every entity (Fast DDS 2.9 refuses it for keyed
+//   types, and the ICD types are keyed); transport is whatever the
+//   participant's XML profile says (UDP on 127.0.0.1 plus shared memory).
+// - The daemon's writers never block the frame: asynchronous publish mode
+//   (a Fast DDS thread sends) and a short max_blocking_time.
+//
+// Thread safety: the table and the QoS functions are pure; RegisterIcdTypes
+// and CreateIcdTopic call into a participant, which Fast DDS makes thread
+// safe.
+#ifndef RW_SERVER_ICD_TOPICS_H_
+#define RW_SERVER_ICD_TOPICS_H_
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <array>
+#include <string_view>
+
+#include "rw/core/status.h"
+
+namespace rw::server {
+
+// Every topic of the ICD, in the order of its tables.
+enum class IcdTopic {
+  // Stations publish, the daemon subscribes.
+  kAircraftState,
+  kObjectSpec,
+  kEnvironment,
+  kPersonnelState,
+  kFlowQuery,
+  // The daemon publishes, stations subscribe.
+  kObjectPose,
+  kCableState,
+  kHazardGrid,
+  kPersonnelHazard,
+  kWakeGeometry,
+  kFlowResult,
+  kServerStatus,
+  kEvent,
+};
+
+// Number of IcdTopic values.
+inline constexpr int kIcdTopicCount = 13;
+
+// Which side of the ICD a participant plays: the daemon writes the output
+// topics and reads the input topics; a station the other way round.
+enum class IcdRole { kDaemon, kStation };
+
+// Reliability and durability of a topic, as the ICD table names them.
+enum class IcdReliability { kBestEffort, kReliable };
+enum class IcdDurability { kVolatile, kTransientLocal };
+
+// One row of the ICD table.
+struct IcdTopicInfo {
+  IcdTopic topic;
+  const char* name;          // Topic name, e.g. "rotorwash/aircraft_state".
+  const char* type_name;     // Registered type name, e.g. "rotorwash::AircraftState".
+  const char* key;           // Key field ("" for the unkeyed event topic).
+  bool daemon_publishes;     // True for the daemon's output topics.
+  IcdReliability reliability;
+  IcdDurability durability;
+  int history_depth;         // KEEP_LAST depth (per instance).
+  double deadline_s;         // Offered deadline (s); 0: none.
+};
+
+// Returns the table, in IcdTopic order.
+const std::array<IcdTopicInfo, kIcdTopicCount>& IcdTopics();
+
+// Returns the row of topic.
+const IcdTopicInfo& TopicInfo(IcdTopic topic);
+
+// Returns the topic whose ICD name is name (e.g. "rotorwash/event"); false
+// if none.
+bool FindIcdTopic(std::string_view name, IcdTopic* topic);
+
+// Returns true if role writes topic (the daemon writes what it publishes,
+// a station writes the input topics).
+bool RoleWrites(IcdRole role, IcdTopic topic);
+
+// Returns the DataWriterQos a writer of topic offers: the table's
+// reliability, durability, history depth and deadline, data sharing off.
+// For the daemon's role also asynchronous publish mode and a 5 ms
+// max_blocking_time, so publishing never blocks the frame.
+eprosima::fastdds::dds::DataWriterQos IcdWriterQos(IcdTopic topic,
+                                                  IcdRole role = IcdRole::kStation);
+
+// Returns the DataReaderQos role's reader of topic requests: never more than
+// the table's writers offer. The daemon's aircraft_state reader is best
+// effort and requests no deadline; every other reader requests the table's
+// reliability, durability and deadline. Data sharing off.
+eprosima::fastdds::dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role);
+
+// Returns a new TypeSupport of the ICD type of topic (the fastddsgen
+// PubSubType, registered under its IDL name).
+eprosima::fastdds::dds::TypeSupport IcdTypeSupport(IcdTopic topic);
+
+// Registers the ICD type of every topic on participant (a type already
+// registered under its name is kept). Fails naming the type.
+core::Status RegisterIcdTypes(eprosima::fastdds::dds::DomainParticipant* participant);
+
+// Returns the topic of the table on participant, creating it (with its type
+// registered) if the participant has none of that name yet. The participant
+// owns the topic. Fails naming the topic.
+core::Result<eprosima::fastdds::dds::Topic*> CreateIcdTopic(
+    eprosima::fastdds::dds::DomainParticipant* participant, IcdTopic topic);
+
+}  // namespace rw::server
+
+#endif  // RW_SERVER_ICD_TOPICS_H_

@@ -1,0 +1,179 @@
+// The ICD topic table and its QoS (see icd_topics.h).
+#include "rw/server/icd_topics.h"
+
+#include <fastdds/dds/topic/TopicDescription.hpp>
+
+#include <cassert>
+#include <string>
+
+#include "rotorwash/rotorwashPubSubTypes.h"
+
+namespace rw::server {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+constexpr IcdReliability kBE = IcdReliability::kBestEffort;
+constexpr IcdReliability kRel = IcdReliability::kReliable;
+constexpr IcdDurability kVol = IcdDurability::kVolatile;
+constexpr IcdDurability kTL = IcdDurability::kTransientLocal;
+
+// The ICD tables, row for row.
+constexpr std::array<IcdTopicInfo, kIcdTopicCount> kTable = {{
+    {IcdTopic::kAircraftState, "rotorwash/aircraft_state", "rotorwash::AircraftState",
+     "aircraft_id", false, kBE, kVol, 1, 0.25},
+    {IcdTopic::kObjectSpec, "rotorwash/object_spec", "rotorwash::ObjectSpec", "object_id", false,
+     kRel, kTL, 1, 0.0},
+    {IcdTopic::kEnvironment, "rotorwash/environment", "rotorwash::Environment", "site_id", false,
+     kRel, kTL, 1, 0.0},
+    {IcdTopic::kPersonnelState, "rotorwash/personnel_state", "rotorwash::PersonnelState",
+     "person_id", false, kBE, kVol, 1, 0.0},
+    {IcdTopic::kFlowQuery, "rotorwash/flow_query", "rotorwash::FlowQuery", "query_id", false, kRel,
+     kVol, 16, 0.0},
+    {IcdTopic::kObjectPose, "rotorwash/object_pose", "rotorwash::ObjectPose", "object_id", true,
+     kBE, kVol, 1, 0.0},
+    {IcdTopic::kCableState, "rotorwash/cable_state", "rotorwash::CableState", "object_id", true,
+     kBE, kVol, 1, 0.0},
+    {IcdTopic::kHazardGrid, "rotorwash/hazard_grid", "rotorwash::HazardGrid", "site_id", true,
+     kRel, kVol, 1, 0.0},
+    {IcdTopic::kPersonnelHazard, "rotorwash/personnel_hazard", "rotorwash::PersonnelHazard",
+     "person_id", true, kRel, kVol, 1, 0.0},
+    {IcdTopic::kWakeGeometry, "rotorwash/wake_geometry", "rotorwash::WakeGeometry",
+     "aircraft_id", true, kBE, kVol, 1, 0.0},
+    {IcdTopic::kFlowResult, "rotorwash/flow_result", "rotorwash::FlowResult", "query_id", true,
+     kRel, kVol, 16, 0.0},
+    {IcdTopic::kServerStatus, "rotorwash/server_status", "rotorwash::ServerStatus", "server_id",
+     true, kRel, kTL, 1, 0.0},
+    {IcdTopic::kEvent, "rotorwash/event", "rotorwash::ServerEvent", "", true, kRel, kTL, 100, 0.0},
+}};
+
+// A reliable writer of the daemon waits at most this long for history room
+// (keep-last histories never need to wait; this bounds the worst case).
+constexpr double kDaemonMaxBlockingS = 0.005;
+
+dds::ReliabilityQosPolicyKind ReliabilityKind(IcdReliability r) {
+  return r == kRel ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+}
+dds::DurabilityQosPolicyKind DurabilityKind(IcdDurability d) {
+  return d == kTL ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+}
+
+}  // namespace
+
+const std::array<IcdTopicInfo, kIcdTopicCount>& IcdTopics() { return kTable; }
+
+const IcdTopicInfo& TopicInfo(IcdTopic topic) {
+  const auto i = static_cast<size_t>(topic);
+  assert(i < kTable.size() && kTable[i].topic == topic);
+  return kTable[i];
+}
+
+bool FindIcdTopic(std::string_view name, IcdTopic* topic) {
+  for (const IcdTopicInfo& info : kTable) {
+    if (name == info.name) {
+      *topic = info.topic;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool RoleWrites(IcdRole role, IcdTopic topic) {
+  return TopicInfo(topic).daemon_publishes == (role == IcdRole::kDaemon);
+}
+
+dds::DataWriterQos IcdWriterQos(IcdTopic topic, IcdRole role) {
+  const IcdTopicInfo& info = TopicInfo(topic);
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  qos.reliability().kind = ReliabilityKind(info.reliability);
+  qos.durability().kind = DurabilityKind(info.durability);
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = info.history_depth;
+  if (info.deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(info.deadline_s);
+  qos.data_sharing().off();
+  if (role == IcdRole::kDaemon) {
+    qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+    qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(kDaemonMaxBlockingS);
+  }
+  return qos;
+}
+
+dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role) {
+  const IcdTopicInfo& info = TopicInfo(topic);
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  qos.reliability().kind = ReliabilityKind(info.reliability);
+  qos.durability().kind = DurabilityKind(info.durability);
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = info.history_depth;
+  // The daemon times out silent aircraft itself (ICD QoS notes): requesting
+  // a deadline would refuse stations that offer none.
+  const bool request_deadline = info.deadline_s > 0.0 && role != IcdRole::kDaemon;
+  if (request_deadline) qos.deadline().period = eprosima::fastrtps::Duration_t(info.deadline_s);
+  qos.data_sharing().off();
+  return qos;
+}
+
+dds::TypeSupport IcdTypeSupport(IcdTopic topic) {
+  switch (topic) {
+    case IcdTopic::kAircraftState: return dds::TypeSupport(new rotorwash::AircraftStatePubSubType());
+    case IcdTopic::kObjectSpec: return dds::TypeSupport(new rotorwash::ObjectSpecPubSubType());
+    case IcdTopic::kEnvironment: return dds::TypeSupport(new rotorwash::EnvironmentPubSubType());
+    case IcdTopic::kPersonnelState:
+      return dds::TypeSupport(new rotorwash::PersonnelStatePubSubType());
+    case IcdTopic::kFlowQuery: return dds::TypeSupport(new rotorwash::FlowQueryPubSubType());
+    case IcdTopic::kObjectPose: return dds::TypeSupport(new rotorwash::ObjectPosePubSubType());
+    case IcdTopic::kCableState: return dds::TypeSupport(new rotorwash::CableStatePubSubType());
+    case IcdTopic::kHazardGrid: return dds::TypeSupport(new rotorwash::HazardGridPubSubType());
+    case IcdTopic::kPersonnelHazard:
+      return dds::TypeSupport(new rotorwash::PersonnelHazardPubSubType());
+    case IcdTopic::kWakeGeometry: return dds::TypeSupport(new rotorwash::WakeGeometryPubSubType());
+    case IcdTopic::kFlowResult: return dds::TypeSupport(new rotorwash::FlowResultPubSubType());
+    case IcdTopic::kServerStatus: return dds::TypeSupport(new rotorwash::ServerStatusPubSubType());
+    case IcdTopic::kEvent: return dds::TypeSupport(new rotorwash::ServerEventPubSubType());
+  }
+  assert(false && "unknown IcdTopic");
+  return dds::TypeSupport();
+}
+
+namespace {
+
+core::Status RegisterType(dds::DomainParticipant* participant, IcdTopic topic) {
+  const IcdTopicInfo& info = TopicInfo(topic);
+  if (!participant->find_type(info.type_name).empty()) return core::Status::Ok();
+  dds::TypeSupport type = IcdTypeSupport(topic);
+  assert(type.get_type_name() == info.type_name);
+  if (participant->register_type(type) != ReturnCode_t::RETCODE_OK) {
+    return core::Status::Error(std::string("Fast DDS refused to register type ") + info.type_name);
+  }
+  return core::Status::Ok();
+}
+
+}  // namespace
+
+core::Status RegisterIcdTypes(dds::DomainParticipant* participant) {
+  for (const IcdTopicInfo& info : kTable) {
+    core::Status s = RegisterType(participant, info.topic);
+    if (!s.ok()) return s;
+  }
+  return core::Status::Ok();
+}
+
+core::Result<dds::Topic*> CreateIcdTopic(dds::DomainParticipant* participant, IcdTopic topic) {
+  const IcdTopicInfo& info = TopicInfo(topic);
+  if (dds::TopicDescription* existing = participant->lookup_topicdescription(info.name)) {
+    if (auto* t = dynamic_cast<dds::Topic*>(existing)) return t;
+    return core::Status::Error(std::string("topic ") + info.name +
+                               " exists on the participant but is not a plain topic");
+  }
+  core::Status s = RegisterType(participant, topic);
+  if (!s.ok()) return s;
+  dds::Topic* t = participant->create_topic(info.name, info.type_name, dds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) {
+    return core::Status::Error(std::string("Fast DDS could not create topic ") + info.name +
+                               " of type " + info.type_name);
+  }
+  return t;
+}
+
+}  // namespace rw::server

@@ -1,0 +1,121 @@
+// The ICD topic table: every row agrees with ../shared/ICD.md, the QoS of
+// each side follows the QoS notes (writers offer the table, the daemon's
+// readers request no more), and the topics can be created on a participant
+// of the loopback profile (domain 60).
+#include "rw/server/icd_topics.h"
+
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include <set>
+#include <string>
+
+#include "rw/server/dds_profile.h"
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using rw::server::IcdReaderQos;
+using rw::server::IcdRole;
+using rw::server::IcdTopic;
+using rw::server::IcdWriterQos;
+using rw::server::TopicInfo;
+
+TEST(IcdTopicsTest, TableRowsAreInEnumOrderWithUniqueNames) {
+  std::set<std::string> names;
+  int i = 0;
+  for (const auto& info : rw::server::IcdTopics()) {
+    EXPECT_EQ(static_cast<int>(info.topic), i++);
+    EXPECT_TRUE(names.insert(info.name).second) << info.name;
+    EXPECT_EQ(std::string(info.name).rfind("rotorwash/", 0), 0u) << info.name;
+    IcdTopic found;
+    ASSERT_TRUE(rw::server::FindIcdTopic(info.name, &found));
+    EXPECT_EQ(found, info.topic);
+  }
+  IcdTopic unused;
+  EXPECT_FALSE(rw::server::FindIcdTopic("rotorwash/nothing", &unused));
+}
+
+TEST(IcdTopicsTest, RowsMatchTheIcd) {
+  const auto& a = TopicInfo(IcdTopic::kAircraftState);
+  EXPECT_STREQ(a.type_name, "rotorwash::AircraftState");
+  EXPECT_FALSE(a.daemon_publishes);
+  EXPECT_EQ(a.reliability, rw::server::IcdReliability::kBestEffort);
+  EXPECT_DOUBLE_EQ(a.deadline_s, 0.25);
+  const auto& e = TopicInfo(IcdTopic::kEvent);
+  EXPECT_STREQ(e.type_name, "rotorwash::ServerEvent");
+  EXPECT_EQ(e.durability, rw::server::IcdDurability::kTransientLocal);
+  EXPECT_EQ(e.history_depth, 100);
+  EXPECT_EQ(TopicInfo(IcdTopic::kFlowQuery).history_depth, 16);
+  EXPECT_EQ(TopicInfo(IcdTopic::kFlowResult).history_depth, 16);
+  EXPECT_TRUE(TopicInfo(IcdTopic::kServerStatus).daemon_publishes);
+  EXPECT_EQ(TopicInfo(IcdTopic::kServerStatus).durability,
+            rw::server::IcdDurability::kTransientLocal);
+  EXPECT_EQ(TopicInfo(IcdTopic::kHazardGrid).reliability, rw::server::IcdReliability::kReliable);
+}
+
+TEST(IcdTopicsTest, RolesWriteOppositeSides) {
+  for (const auto& info : rw::server::IcdTopics()) {
+    EXPECT_NE(rw::server::RoleWrites(IcdRole::kDaemon, info.topic),
+              rw::server::RoleWrites(IcdRole::kStation, info.topic));
+    EXPECT_EQ(rw::server::RoleWrites(IcdRole::kDaemon, info.topic), info.daemon_publishes);
+  }
+}
+
+TEST(IcdTopicsTest, StationWriterOffersTheAircraftDeadlineDaemonReaderRequestsNone) {
+  const dds::DataWriterQos w = IcdWriterQos(IcdTopic::kAircraftState, IcdRole::kStation);
+  EXPECT_EQ(w.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().depth, 1);
+  EXPECT_DOUBLE_EQ(w.deadline().period.to_ns() * 1e-9, 0.25);
+  const dds::DataReaderQos r = IcdReaderQos(IcdTopic::kAircraftState, IcdRole::kDaemon);
+  EXPECT_EQ(r.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(r.deadline().period, eprosima::fastrtps::c_TimeInfinite);
+}
+
+TEST(IcdTopicsTest, ReadersNeverRequestMoreThanWritersOffer) {
+  for (const auto& info : rw::server::IcdTopics()) {
+    const IcdRole writer_role = info.daemon_publishes ? IcdRole::kDaemon : IcdRole::kStation;
+    const IcdRole reader_role = info.daemon_publishes ? IcdRole::kStation : IcdRole::kDaemon;
+    const dds::DataWriterQos w = IcdWriterQos(info.topic, writer_role);
+    const dds::DataReaderQos r = IcdReaderQos(info.topic, reader_role);
+    EXPECT_LE(r.reliability().kind == dds::RELIABLE_RELIABILITY_QOS,
+              w.reliability().kind == dds::RELIABLE_RELIABILITY_QOS) << info.name;
+    EXPECT_LE(r.durability().kind, w.durability().kind) << info.name;
+    EXPECT_GE(r.deadline().period, w.deadline().period) << info.name;
+    EXPECT_EQ(w.data_sharing().kind(), dds::OFF) << info.name;
+    EXPECT_EQ(r.data_sharing().kind(), dds::OFF) << info.name;
+  }
+}
+
+TEST(IcdTopicsTest, DaemonWritersDoNotBlockTheFrame) {
+  for (const auto& info : rw::server::IcdTopics()) {
+    if (!info.daemon_publishes) continue;
+    const dds::DataWriterQos w = IcdWriterQos(info.topic, IcdRole::kDaemon);
+    EXPECT_EQ(w.publish_mode().kind, dds::ASYNCHRONOUS_PUBLISH_MODE) << info.name;
+    EXPECT_LE(w.reliability().max_blocking_time, eprosima::fastrtps::Duration_t(0.01))
+        << info.name;
+  }
+}
+
+TEST(IcdTopicsTest, CreatesEveryTopicOnceOnAParticipant) {
+  std::string error;
+  dds::DomainParticipant* p = rw::server::CreateParticipantFromProfile(
+      std::string(RW_SOURCE_DIR) + "/config/dds/loopback.xml",
+      rw::server::kLoopbackParticipantProfile, 60, &error);
+  ASSERT_NE(p, nullptr) << error;
+  ASSERT_TRUE(rw::server::RegisterIcdTypes(p).ok());
+  ASSERT_TRUE(rw::server::RegisterIcdTypes(p).ok());  // Idempotent.
+  for (const auto& info : rw::server::IcdTopics()) {
+    auto t1 = rw::server::CreateIcdTopic(p, info.topic);
+    ASSERT_TRUE(t1.ok()) << t1.message();
+    auto t2 = rw::server::CreateIcdTopic(p, info.topic);
+    ASSERT_TRUE(t2.ok()) << t2.message();
+    EXPECT_EQ(*t1, *t2);
+    EXPECT_EQ((*t1)->get_type_name(), info.type_name);
+  }
+  p->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+}
+
+}  // namespace
