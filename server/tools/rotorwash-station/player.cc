@@ -59,7 +59,7 @@ rotorwash::AircraftState SampleAircraft(const AircraftScript& a, double t) {
     s.orientation(ToQuat(f.orientation[0], f.orientation[1], f.orientation[2], f.orientation[3]));
     s.gross_weight_n(f.weight_n);
   };
-  if (k.size() == 1 || t <= k.front().t) {
+  if (k.size() == 1 || t < k.front().t) {
     hold(k.front());
     return s;
   }

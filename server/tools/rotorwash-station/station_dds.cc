@@ -157,7 +157,7 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
   impl->participant = server::CreateParticipantFromProfile(
       options.profile_path, server::kLoopbackParticipantProfile, options.domain_id, &error);
   if (impl->participant == nullptr) return Status::Error(error);
-  if (Status s = server::RegisterIcdTypes(impl->participant); !s.ok()) return s;
+  if (Status st = server::RegisterIcdTypes(impl->participant); !st.ok()) return st;
   impl->publisher = impl->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   impl->subscriber = impl->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (impl->publisher == nullptr || impl->subscriber == nullptr) {
@@ -176,9 +176,9 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     impl->writers[t] = w;
     impl->writer_listeners.push_back(std::move(listener));
   }
-  Status s = Status::Ok();
-  auto add = [&s](Status r) {
-    if (s.ok() && !r.ok()) s = r;
+  Status first_error = Status::Ok();
+  auto add = [&first_error](Status r) {
+    if (first_error.ok() && !r.ok()) first_error = r;
   };
   add(RW_STATION_READER(ObjectPose, kObjectPose, kStation, OnObjectPose, object_id));
   add(RW_STATION_READER(CableState, kCableState, kStation, OnCableState, object_id));
@@ -196,7 +196,7 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     add(RW_STATION_READER(PersonnelState, kPersonnelState, kDaemon, OnPersonnelState, person_id));
     add(RW_STATION_READER(FlowQuery, kFlowQuery, kDaemon, OnFlowQuery, query_id));
   }
-  if (!s.ok()) return s;
+  if (!first_error.ok()) return first_error;
   return self;
 }
 
