@@ -30,8 +30,9 @@
         </interfaceWhiteList>
         <!-- Initial peers are probed on the ports of participant ids
              0..maxInitialPeersRange-1; several test processes on one domain
-             need more than the default 4. -->
-        <maxInitialPeersRange>16</maxInitialPeersRange>
+             need more than the default 4 (a daemon, several stations
+             and test tools: 32). -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>rw_shm</transport_id>

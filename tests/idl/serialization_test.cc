@@ -455,6 +455,7 @@ TEST(Serialization, ServerEventIsUnkeyedAndXcdr1Aligned) {
   e.source_topic("rotorwash/object_spec");
   e.key(Text(kBound, 'K'));
   e.message(Text(kBound, 'm'));
+  e.detail(Text(256, 'd'));  // ICD 2: string<256>, after message.
   SerializedPayload_t payload;
   const rotorwash::ServerEvent f = RoundTrip<rotorwash::ServerEventPubSubType>(e, &payload);
   EXPECT_EQ(S(f.server_id()), "abcd");
@@ -463,6 +464,7 @@ TEST(Serialization, ServerEventIsUnkeyedAndXcdr1Aligned) {
   EXPECT_EQ(S(f.source_topic()), "rotorwash/object_spec");
   EXPECT_EQ(S(f.key()), Text(kBound, 'K'));
   EXPECT_EQ(S(f.message()), Text(kBound, 'm'));
+  EXPECT_EQ(S(f.detail()), Text(256, 'd'));
   EXPECT_TRUE(f == e);
 
   constexpr std::size_t kHeader = 4;  // Encapsulation id and options.
