@@ -464,7 +464,7 @@ TEST(Serialization, ServerEventIsUnkeyedAndXcdr1Aligned) {
   EXPECT_EQ(S(f.source_topic()), "rotorwash/object_spec");
   EXPECT_EQ(S(f.key()), Text(kBound, 'K'));
   EXPECT_EQ(S(f.message()), Text(kBound, 'm'));
-  EXPECT_EQ(S(f.detail()), Text(256, 'd'));
+  EXPECT_EQ(std::string(f.detail().c_str()), Text(256, 'd'));
   EXPECT_TRUE(f == e);
 
   constexpr std::size_t kHeader = 4;  // Encapsulation id and options.
