@@ -333,10 +333,11 @@ void Recorder::OnEvent(const rotorwash::ServerEvent& s, const std::string& state
   if (state == "alive") {
     j.Num("sim_time", s.sim_time()).Str("severity", SeverityName(s.severity()))
         .Str("source_topic", s.source_topic().to_string()).Str("key", s.key().to_string())
-        .Str("message", s.message().to_string());
+        .Str("message", s.message().to_string()).Str("detail", s.detail().to_string());
     std::lock_guard<std::mutex> lock(mutex_);
     observed_.events.push_back({s.key().to_string(), s.message().to_string(),
-                                s.source_topic().to_string(), SeverityName(s.severity())});
+                                s.source_topic().to_string(), SeverityName(s.severity()),
+                                s.detail().to_string()});
   }
   Record("event", s.key().to_string(), j.body(), state, std::nullopt);
 }

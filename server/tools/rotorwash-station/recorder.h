@@ -42,7 +42,7 @@ struct Observed {
   double daemon_frame_rate_hz = 0.0;              // Latest ServerStatus.frame_rate_hz.
   std::optional<double> output_sim_time;          // Highest sim_time of a daemon output.
   struct Event {
-    std::string key, message, source_topic, severity;
+    std::string key, message, source_topic, severity, detail;
   };
   std::vector<Event> events;                      // Every ServerEvent, in order.
 };
