@@ -43,3 +43,4 @@ function(rw_station_test name domain timeout)
 endfunction()
 
 rw_station_test(station_selftest 100 90)
+rw_station_test(daemon_basic 101 150 NEEDS_DAEMON)

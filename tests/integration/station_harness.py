@@ -64,12 +64,38 @@ class Harness:
             f.write(text)
         return path
 
+    def daemon_config(self, clock="driven", grid_hz=2, wake_hz=0, status_hz=1, extra=""):
+        """Returns a rotorwashd config (YAML text) for the tests: the shipped
+        catalog, hazard and physics files by absolute path, the given clock and
+        output rates, plus extra YAML sections appended verbatim."""
+        config = os.path.join(self.source_dir, "config")
+        return """\
+site:
+  id: site
+server:
+  id: rotorwashd
+frame:
+  clock: %s
+output:
+  hazard_grid_hz: %g
+  wake_geometry_hz: %g
+  status_hz: %g
+files:
+  hazard_config: %s/hazard.yaml
+  physics_config: %s/physics.yaml
+  aircraft_dir: %s/aircraft
+%s""" % (clock, grid_hz, wake_hz, status_hz, config, config, config, extra)
+
     def start_daemon(self, config_text, name="daemon", extra=()):
-        """Starts rotorwashd with the config (YAML text) on the test's domain."""
+        """Starts rotorwashd with the config (YAML text) on the test's domain;
+        writes its pid to WORK/<name>.pid (scripts can `command: kill -HUP
+        $(cat daemon.pid)`; stations run in WORK)."""
         config = self.write(name + ".yaml", config_text)
         argv = [os.path.join(self.bin_dir, "rotorwashd"), "--config", config,
                 "--dds-profile", self.profile, "--domain", str(self.domain)] + list(extra)
-        return self._popen(name, argv)
+        p = self._popen(name, argv)
+        self.write(name + ".pid", "%d\n" % p.pid)
+        return p
 
     def start_station(self, name, script_text, extra=()):
         """Starts rotorwash-station on the script (YAML text), recording to WORK/name/."""
