@@ -44,3 +44,4 @@ endfunction()
 
 rw_station_test(station_selftest 100 90)
 rw_station_test(daemon_basic 101 150 NEEDS_DAEMON)
+rw_station_test(uh60_hover 102 240 NEEDS_DAEMON)

@@ -157,6 +157,7 @@ int main(int argc, char** argv) {
     options.profile_path = profile;
     options.domain_id = domain;
     options.record_inputs = record_inputs;
+    options.writer_qos = script.value().writer_qos;
     auto dds = rw::station::StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
       std::fprintf(stderr, "rotorwash-station: %s\n", dds.message().c_str());

@@ -292,6 +292,7 @@ Status Player::Wait(const WaitCondition& w, int step, int line) {
   auto unmatched = [&]() -> std::string {
     if (!w.matched) return "";
     for (InputTopic t : script_.used_topics) {
+      if (script_.writer_qos.count(t) != 0) continue;
       if (dds_->Matched(t) == 0) return std::string("a reader of ") + InputTopicName(t);
     }
     return "";
@@ -413,6 +414,8 @@ Status Player::Run() {
     const auto deadline = wall_start_ + std::chrono::duration_cast<Clock::duration>(
                                             std::chrono::duration<double>(script_.wait_for_daemon_s));
     for (InputTopic t : script_.used_topics) {
+      // A writer with a deliberately incompatible QoS may never match.
+      if (script_.writer_qos.count(t) != 0) continue;
       while (dds_->Matched(t) == 0) {
         if (stop_->load()) return Interrupted();
         if (Clock::now() >= deadline) {

@@ -60,8 +60,8 @@ class Parser {
     if (!root.IsMap()) Fail(root, "", "the script must be a YAML map (clock, rate_hz, aircraft, steps, ...)");
     CheckKeys(root, "",
               {"name", "clock", "rate_hz", "start_time_s", "lockstep", "lockstep_timeout_s",
-               "lockstep_slack_s", "wall_rate_hz", "wait_for_daemon_s", "aircraft", "personnel",
-               "steps"});
+               "lockstep_slack_s", "wall_rate_hz", "wait_for_daemon_s", "writer_qos", "aircraft",
+               "personnel", "steps"});
     if (Has(root, "clock")) {
       const std::string c = String(root["clock"], "clock");
       if (c == "driven") {
@@ -81,6 +81,39 @@ class Parser {
     OptNonNegative(root, "wait_for_daemon_s", "", &s.wait_for_daemon_s);
     if (s.lockstep && s.clock != ClockMode::kDriven) {
       Fail(root["lockstep"], "lockstep", "needs clock: driven (realtime ticks follow the wall clock)");
+    }
+
+    if (Has(root, "writer_qos")) {
+      const YAML::Node q = root["writer_qos"];
+      if (!q.IsMap()) Fail(q, "writer_qos", "must be a map of input topic to {reliability, durability, deadline_s}");
+      for (const auto& kv : q) {
+        const std::string p = "writer_qos." + kv.first.as<std::string>();
+        const InputTopic t = TopicByName(kv.first, p);
+        const YAML::Node m = kv.second;
+        if (!m.IsMap()) Fail(m, p, "must be a map {reliability, durability, deadline_s}");
+        CheckKeys(m, p, {"reliability", "durability", "deadline_s"});
+        QosOverride o;
+        if (Has(m, "reliability")) {
+          const std::string r = String(m["reliability"], Join(p, "reliability"));
+          if (r != "reliable" && r != "best_effort") {
+            Fail(m["reliability"], Join(p, "reliability"), "must be reliable or best_effort");
+          }
+          o.reliable = r == "reliable";
+        }
+        if (Has(m, "durability")) {
+          const std::string d = String(m["durability"], Join(p, "durability"));
+          if (d != "volatile" && d != "transient_local") {
+            Fail(m["durability"], Join(p, "durability"), "must be volatile or transient_local");
+          }
+          o.transient_local = d == "transient_local";
+        }
+        if (Has(m, "deadline_s")) {
+          double d = 0;
+          OptNonNegative(m, "deadline_s", p, &d);
+          o.deadline_s = d;
+        }
+        s.writer_qos[t] = o;
+      }
     }
 
     std::set<std::string> aircraft_ids;

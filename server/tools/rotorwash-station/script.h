@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +74,15 @@ struct RawSample {
   std::string Key() const;
 };
 
+// A deliberate departure from the ICD QoS of one of the station's writers
+// (to test how the daemon reports an incompatible QoS). Unset fields keep
+// the ICD's values.
+struct QosOverride {
+  std::optional<bool> reliable;         // false: best effort.
+  std::optional<bool> transient_local;  // false: volatile.
+  std::optional<double> deadline_s;     // Offered deadline (s); 0: none.
+};
+
 // A wait-until condition; all given parts must hold at once.
 struct WaitCondition {
   std::string topic;            // Output topic short name ("object_pose"), with count.
@@ -130,6 +140,7 @@ struct Script {
   double lockstep_slack_s = 0.0;      // Allowed lag (s); 0: one daemon frame period.
   double wall_rate_hz = 0.0;          // Driven, no lockstep: ticks per wall second; 0: rate_hz.
   double wait_for_daemon_s = 10.0;    // Wait for readers before the first step; 0: do not.
+  std::map<InputTopic, QosOverride> writer_qos;  // Deliberate QoS departures.
   std::vector<AircraftScript> aircraft;
   std::vector<rotorwash::PersonnelState> personnel;
   std::vector<Step> steps;

@@ -169,8 +169,24 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     auto topic = server::CreateIcdTopic(impl->participant, ToIcd(t));
     if (!topic.ok()) return topic.status();
     auto listener = std::make_unique<WriterListener>(InputTopicName(t));
+    dds::DataWriterQos qos = server::IcdWriterQos(ToIcd(t), server::IcdRole::kStation);
+    if (auto o = options.writer_qos.find(t); o != options.writer_qos.end()) {
+      if (o->second.reliable) {
+        qos.reliability().kind =
+            *o->second.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+      }
+      if (o->second.transient_local) {
+        qos.durability().kind = *o->second.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                           : dds::VOLATILE_DURABILITY_QOS;
+      }
+      if (o->second.deadline_s) {
+        qos.deadline().period = *o->second.deadline_s > 0
+                                    ? eprosima::fastrtps::Duration_t(*o->second.deadline_s)
+                                    : eprosima::fastrtps::c_TimeInfinite;
+      }
+    }
     dds::DataWriter* w = impl->publisher->create_datawriter(
-        topic.value(), server::IcdWriterQos(ToIcd(t), server::IcdRole::kStation), listener.get(),
+        topic.value(), qos, listener.get(),
         dds::StatusMask::offered_incompatible_qos());
     if (w == nullptr) return Status::Error(std::string("cannot create the writer of ") + InputTopicName(t));
     impl->writers[t] = w;

@@ -10,6 +10,7 @@
 #define RW_STATION_STATION_DDS_H_
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,7 @@ class StationDds {
     std::string profile_path;  // Fast DDS XML profile file.
     uint32_t domain_id = 0;    // DDS domain id (0..232).
     bool record_inputs = false;  // Also read the input topics (other stations' writes).
+    std::map<InputTopic, QosOverride> writer_qos;  // Deliberate departures from the ICD QoS.
   };
 
   // Creates the participant and every entity. recorder must outlive the
