@@ -125,6 +125,23 @@ files:
             self.fail("%s exited %s (want %d): %s" % (name, rc, want_rc, self.tail(name + ".err")))
         return rc
 
+    def wait_for_step(self, station, text, timeout=30):
+        """Waits until station's WORK/<station>/station.jsonl logs a step whose
+        text contains text (e.g. a `log:` line); returns its record or None."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                with open(self.path(station, "station.jsonl")) as f:
+                    for line in f:
+                        d = json.loads(line)
+                        if text in d["what"]:
+                            return d
+            except (OSError, ValueError):
+                pass
+            time.sleep(0.05)
+        self.fail("%s never logged \"%s\" within %.0f s" % (station, text, timeout))
+        return None
+
     def stop(self, p, sig=signal.SIGTERM, timeout=5):
         """Sends sig to p and waits; returns its exit code (None on timeout)."""
         if p.poll() is None:
