@@ -202,7 +202,18 @@ Status Player::NextTick(Clock::time_point until) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - wall_start_).count();
     return Tick(std::max(tick_ + 1, static_cast<long long>(std::floor(elapsed * script_.rate_hz))));
   }
-  if (!script_.lockstep) {
+  // Lockstep engages with the daemon's first output: its driven clock starts
+  // at the first sim_time it happens to receive (tick 0 may be lost while its
+  // reader is still matching this writer), so until then ticks are paced by
+  // the wall clock.
+  if (script_.lockstep && !recorder_->Snapshot().output_sim_time &&
+      Clock::now() - first_tick_wall_ > std::chrono::duration<double>(script_.lockstep_timeout_s)) {
+    return Status::Error("lockstep: no output from the daemon within " +
+                         FormatSeconds(script_.lockstep_timeout_s) +
+                         " s; is it running in driven clock with a per-frame output (object, "
+                         "cable, person or flow query)?");
+  }
+  if (!script_.lockstep || !recorder_->Snapshot().output_sim_time) {
     const double wall_rate = script_.wall_rate_hz > 0 ? script_.wall_rate_hz : script_.rate_hz;
     const auto due = last_tick_wall_ + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(1.0 / wall_rate));
@@ -430,6 +441,7 @@ Status Player::Run() {
   // The clock starts when the federation is there.
   wall_start_ = Clock::now();
   if (Status s = Tick(0); !s.ok()) return s;
+  first_tick_wall_ = last_tick_wall_;
   for (size_t i = 0; i < script_.steps.size(); ++i) {
     bool end = false;
     if (Status s = RunStep(script_.steps[i], static_cast<int>(i), &end); !s.ok()) return s;

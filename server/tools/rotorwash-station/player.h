@@ -5,10 +5,13 @@
 // Time: in driven clock, tick k carries sim_time = start_time_s + k / rate_hz
 // (exact, no accumulated rounding); ticks are paced by the wall clock
 // (wall_rate_hz) or, with lockstep, by the daemon: tick k is sent once the
-// daemon's outputs have reached tick k-1 (less one daemon frame period).
-// While the player waits in driven clock it re-sends the current tick's
-// aircraft and persons (same sim_time) at rate_hz, so the daemon's 0.25 s
-// silence timer never fires unless the script silences an aircraft. In
+// daemon's outputs have reached tick k-1 (less one daemon frame period);
+// until the daemon's first output, lockstep ticks are paced by the wall clock.
+// A wait in driven clock keeps ticking (the daemon makes frames only as
+// sim_time advances) unless it says advance: false; then, and in lockstep
+// waits, the player re-sends the current tick's aircraft and persons (same
+// sim_time) at rate_hz, so the daemon's 0.25 s silence timer never fires
+// unless the script silences an aircraft. In
 // realtime clock tick k is sent at wall time start + k / rate_hz and sim_time
 // is that wall time since the start; ticks missed during a pause are skipped.
 //
@@ -72,6 +75,7 @@ class Player {
   const std::atomic<bool>* stop_;
   Clock::time_point wall_start_;
   long long tick_ = -1;                 // Last tick sent (-1: none).
+  Clock::time_point first_tick_wall_;
   Clock::time_point last_tick_wall_;
   Clock::time_point last_send_wall_;    // Last tick or re-send.
   std::set<std::string> silenced_;      // Aircraft not published.

@@ -621,9 +621,12 @@ class Parser {
     }
     OptNonNegative(w, "seconds", prefix, &c.seconds);
     any = any || c.seconds > 0;
-    if (Has(w, "advance")) c.advance = Bool(w["advance"], Join(prefix, "advance"));
-    if (c.advance && s->clock != ClockMode::kDriven) {
-      Fail(w["advance"], Join(prefix, "advance"), "only in clock: driven (realtime always advances)");
+    c.advance = s->clock == ClockMode::kDriven;
+    if (Has(w, "advance")) {
+      c.advance = Bool(w["advance"], Join(prefix, "advance"));
+      if (s->clock != ClockMode::kDriven) {
+        Fail(w["advance"], Join(prefix, "advance"), "only in clock: driven (realtime always advances)");
+      }
     }
     OptPositive(w, "timeout_s", prefix, &c.timeout_s);
     if (c.seconds > 0 && c.seconds > c.timeout_s && Has(w, "timeout_s")) {

@@ -97,7 +97,8 @@ struct WaitCondition {
   std::optional<double> sim_time;  // Daemon output sim_time reached (s).
   bool matched = false;         // Every writer the script uses has matched a reader.
   double seconds = 0.0;         // Wall time to let pass (s); 0: none.
-  bool advance = false;         // Driven clock: keep advancing sim_time while waiting.
+  bool advance = true;          // Driven clock: keep ticking while waiting (false: hold the
+                                // current tick, re-sent at rate_hz).
   double timeout_s = 10.0;      // Wall time after which the wait fails (exit 1).
 };
 
