@@ -1,0 +1,165 @@
+// The daemon as a library, in process, over DDS on the loopback profile
+// (domain 62): a station participant drives a hovering UH-60A in driven
+// clock, publishes a box and a bad box, and receives ObjectPose every frame,
+// ServerStatus (RUNNING, then STOPPING) and one coalesced event for the bad
+// box. The multi-process tests are tests/integration/.
+#include "rw/server/daemon.h"
+
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include "rotorwash/rotorwash.h"
+#include "rw/server/dds_profile.h"
+#include "rw/server/icd_topics.h"
+
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using rw::server::IcdRole;
+using rw::server::IcdTopic;
+constexpr uint32_t kDomain = 62;
+const std::string kConfigDir = std::string(RW_SOURCE_DIR) + "/config";
+
+// A station: writers of the input topics, readers of the output topics.
+struct Station {
+  dds::DomainParticipant* p = nullptr;
+  std::map<IcdTopic, dds::DataWriter*> w;
+  std::map<IcdTopic, dds::DataReader*> r;
+
+  Station() {
+    std::string error;
+    p = rw::server::CreateParticipantFromProfile(kConfigDir + "/dds/loopback.xml",
+                                                 rw::server::kLoopbackParticipantProfile,
+                                                 kDomain, &error);
+    EXPECT_NE(p, nullptr) << error;
+    auto* pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    auto* sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    for (const auto& info : rw::server::IcdTopics()) {
+      auto topic = rw::server::CreateIcdTopic(p, info.topic);
+      EXPECT_TRUE(topic.ok()) << topic.message();
+      if (rw::server::RoleWrites(IcdRole::kStation, info.topic)) {
+        w[info.topic] = pub->create_datawriter(
+            *topic, rw::server::IcdWriterQos(info.topic, IcdRole::kStation));
+      } else {
+        r[info.topic] = sub->create_datareader(
+            *topic, rw::server::IcdReaderQos(info.topic, IcdRole::kStation));
+      }
+    }
+  }
+  ~Station() {
+    p->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+  }
+  template <typename T>
+  std::vector<T> TakeAll(IcdTopic topic) {
+    std::vector<T> out;
+    T s;
+    dds::SampleInfo info;
+    while (r[topic]->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) out.push_back(s);
+    }
+    return out;
+  }
+};
+
+rotorwash::ObjectSpec Box(const std::string& id, double mass) {
+  rotorwash::ObjectSpec o;
+  o.object_id(id);
+  o.shape(rotorwash::ShapeKind::BOX);
+  o.dimensions().x(0.75);
+  o.dimensions().y(0.75);
+  o.dimensions().z(0.75);
+  o.mass_kg(mass);
+  o.friction(0.6);
+  o.restitution(0.2);
+  o.aero().k1(2.0);
+  o.aero().k2(2.0);
+  o.aero().cd0(0.01);
+  o.initial_position().x(12.0);
+  o.initial_position().z(0.375);
+  o.initial_orientation().w(1.0);
+  return o;
+}
+
+TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
+  rw::server::DaemonConfig config = rw::server::DefaultDaemonConfig();
+  config.base_dir = kConfigDir;
+  config.domain = kDomain;
+  config.clock = rw::server::ClockMode::kDriven;
+  config.hazard_grid = false;
+  config.threads = 1;
+  config.wake_geometry_hz = 0.0;
+  auto daemon = rw::server::Daemon::Create(config);
+  ASSERT_TRUE(daemon.ok()) << daemon.message();
+
+  Station station;
+  rw::server::DaemonSignals signals;
+  std::thread loop([&] { ASSERT_TRUE((*daemon)->Run(&signals, nullptr).ok()); });
+
+  rotorwash::ObjectSpec good = Box("box1", 50.0);
+  rotorwash::ObjectSpec bad = Box("bad1", 0.0);
+  station.w[IcdTopic::kObjectSpec]->write(&good);
+  rotorwash::AircraftState a;
+  a.aircraft_id("heli1");
+  a.type_name("UH-60A");
+  a.position().z(4.57 + 1.5);
+  a.orientation().w(1.0);
+  // Drive 1 s of sim time in 0.02 s steps; repeat the bad box at 50 Hz.
+  std::vector<rotorwash::ObjectPose> poses;
+  std::vector<rotorwash::ServerEvent> events;
+  std::vector<rotorwash::ServerStatus> statuses;
+  for (int k = 0; k <= 50; ++k) {
+    a.sim_time(0.02 * k);
+    station.w[IcdTopic::kAircraftState]->write(&a);
+    station.w[IcdTopic::kObjectSpec]->write(&bad);
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    for (auto& s : station.TakeAll<rotorwash::ObjectPose>(IcdTopic::kObjectPose)) poses.push_back(s);
+    for (auto& s : station.TakeAll<rotorwash::ServerEvent>(IcdTopic::kEvent)) events.push_back(s);
+    for (auto& s : station.TakeAll<rotorwash::ServerStatus>(IcdTopic::kServerStatus)) {
+      statuses.push_back(s);
+    }
+  }
+  signals.stop = 1;
+  loop.join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (auto& s : station.TakeAll<rotorwash::ServerStatus>(IcdTopic::kServerStatus)) {
+    statuses.push_back(s);
+  }
+  for (auto& s : station.TakeAll<rotorwash::ServerEvent>(IcdTopic::kEvent)) events.push_back(s);
+
+  // Frames ran (1 s of sim time at 17.2 Hz, minus discovery) and box1 got poses.
+  EXPECT_GT((*daemon)->frames(), 5);
+  ASSERT_FALSE(poses.empty());
+  EXPECT_EQ(std::string(poses.back().object_id().c_str()), "box1");
+  EXPECT_GT(poses.back().frame(), 0u);
+  // The bad box: one event naming it, its repeats coalesced (not 50 events).
+  int bad_events = 0;
+  for (const auto& e : events) {
+    if (std::string(e.key().c_str()) == "bad1") {
+      ++bad_events;
+      EXPECT_EQ(std::string(e.source_topic().c_str()), "rotorwash/object_spec");
+      EXPECT_EQ(e.severity(), rotorwash::Severity::WARNING);
+    }
+  }
+  EXPECT_GE(bad_events, 1);
+  EXPECT_LE(bad_events, 4);  // About 2 s of repeats: one, then one per second.
+  ASSERT_FALSE(statuses.empty());
+  bool running = false;
+  for (const auto& s : statuses) running |= s.state() == rotorwash::ServerState::RUNNING;
+  EXPECT_TRUE(running);
+  EXPECT_EQ(statuses.back().state(), rotorwash::ServerState::STOPPING);
+  EXPECT_EQ(statuses.back().icd_version(), rotorwash::kIcdVersion);
+  EXPECT_EQ(std::string(statuses.back().server_id().c_str()), "rotorwashd");
+}
+
+}  // namespace
