@@ -251,10 +251,15 @@ void Daemon::Impl::Shutdown() {
   status_.SetState(ServerStateKind::kStopping);
   if (notifier_ != nullptr) (void)notifier_->Stopping();
   PublishStatusIfDue(clock_->NowS(), true);
+  // STOPPING (and the last events) must reach the stations before the
+  // disposal of the status instance replaces it in the keep-last-1 history.
+  io_->WaitForAcks(IcdTopic::kServerStatus, 0.5);
+  io_->WaitForAcks(IcdTopic::kEvent, 0.3);
   publisher_->DisposeAll();
-  // The writers send asynchronously: give reliable samples (STOPPING, the
-  // disposals) a moment to go out before the entities are deleted.
-  steady_.SleepUntilS(steady_.NowS() + 0.2);
+  // The writers send asynchronously: give the disposals a moment to go out
+  // before the entities are deleted.
+  io_->WaitForAcks(IcdTopic::kServerStatus, 0.3);
+  steady_.SleepUntilS(steady_.NowS() + 0.05);
 }
 
 void Daemon::Impl::ApplyReload(const ConfigLoader& reload) {

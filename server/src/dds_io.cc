@@ -157,6 +157,13 @@ bool DdsIo::Dispose(IcdTopic topic, void* sample) {
          ReturnCode_t::RETCODE_OK;
 }
 
+bool DdsIo::WaitForAcks(IcdTopic topic, double timeout_s) {
+  dds::DataWriter* w = writers_[static_cast<size_t>(topic)];
+  if (w == nullptr) return false;
+  return w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+         ReturnCode_t::RETCODE_OK;
+}
+
 void DdsIo::Notify() {
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -202,12 +202,9 @@ void OutputPublisher::DisposeAll() {
     io_->Dispose(IcdTopic::kHazardGrid, &grid_);
     grid_published_ = false;
   }
-  if (status_published_) {
-    rotorwash::ServerStatus s;
-    SetString(s.server_id(), server_id_);
-    io_->Dispose(IcdTopic::kServerStatus, &s);
-    status_published_ = false;
-  }
+  // The ServerStatus instance is not disposed: STOPPING is its last word
+  // (a dispose would replace it in keep-last-1 histories before a station
+  // reads it); deleting the writer at exit unregisters it.
 }
 
 }  // namespace rw::server

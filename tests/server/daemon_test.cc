@@ -14,6 +14,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <thread>
@@ -104,7 +105,11 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
 
   Station station;
   rw::server::DaemonSignals signals;
-  std::thread loop([&] { ASSERT_TRUE((*daemon)->Run(&signals, nullptr).ok()); });
+  std::atomic<bool> returned{false};
+  std::thread loop([&] {
+    EXPECT_TRUE((*daemon)->Run(&signals, nullptr).ok());
+    returned = true;
+  });
 
   rotorwash::ObjectSpec good = Box("box1", 50.0);
   rotorwash::ObjectSpec bad = Box("bad1", 0.0);
@@ -130,12 +135,16 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
     }
   }
   signals.stop = 1;
-  loop.join();
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  for (auto& s : station.TakeAll<rotorwash::ServerStatus>(IcdTopic::kServerStatus)) {
-    statuses.push_back(s);
+  // Read while the daemon stops: its disposal of the status instance
+  // replaces STOPPING in this keep-last-1 reader if it is not taken first.
+  while (!returned) {
+    for (auto& s : station.TakeAll<rotorwash::ServerStatus>(IcdTopic::kServerStatus)) {
+      statuses.push_back(s);
+    }
+    for (auto& s : station.TakeAll<rotorwash::ServerEvent>(IcdTopic::kEvent)) events.push_back(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  for (auto& s : station.TakeAll<rotorwash::ServerEvent>(IcdTopic::kEvent)) events.push_back(s);
+  loop.join();
 
   // Frames ran (1 s of sim time at 17.2 Hz, minus discovery) and box1 got poses.
   EXPECT_GT((*daemon)->frames(), 5);
@@ -160,6 +169,77 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
   EXPECT_EQ(statuses.back().state(), rotorwash::ServerState::STOPPING);
   EXPECT_EQ(statuses.back().icd_version(), rotorwash::kIcdVersion);
   EXPECT_EQ(std::string(statuses.back().server_id().c_str()), "rotorwashd");
+}
+
+}  // namespace
+
+namespace {
+
+// Realtime clock with the shipped config (hazard grid on): a hovering
+// UH-60A at 15 ft with one box; frames come at the blade-passage rate and
+// ServerStatus reports the real-time fraction (printed, not asserted: the
+// machine is shared).
+TEST(DaemonTest, RealtimeHoverRunsAtTheBladePassageRate) {
+  rw::server::DaemonConfig config = rw::server::DefaultDaemonConfig();
+  config.base_dir = kConfigDir;
+  config.domain = kDomain + 1;
+  auto daemon = rw::server::Daemon::Create(config);
+  ASSERT_TRUE(daemon.ok()) << daemon.message();
+  rw::server::DaemonSignals signals;
+  std::atomic<bool> returned{false};
+  std::thread loop([&] {
+    EXPECT_TRUE((*daemon)->Run(&signals, nullptr).ok());
+    returned = true;
+  });
+  std::string error;
+  dds::DomainParticipant* p = rw::server::CreateParticipantFromProfile(
+      kConfigDir + "/dds/loopback.xml", rw::server::kLoopbackParticipantProfile, kDomain + 1,
+      &error);
+  ASSERT_NE(p, nullptr) << error;
+  auto* pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  auto* sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  auto at = rw::server::CreateIcdTopic(p, IcdTopic::kAircraftState);
+  auto st = rw::server::CreateIcdTopic(p, IcdTopic::kServerStatus);
+  auto gt = rw::server::CreateIcdTopic(p, IcdTopic::kHazardGrid);
+  auto* aw = pub->create_datawriter(*at, rw::server::IcdWriterQos(IcdTopic::kAircraftState));
+  auto* sr = sub->create_datareader(*st, rw::server::IcdReaderQos(IcdTopic::kServerStatus,
+                                                                  IcdRole::kStation));
+  auto* gr = sub->create_datareader(*gt, rw::server::IcdReaderQos(IcdTopic::kHazardGrid,
+                                                                  IcdRole::kStation));
+  rotorwash::AircraftState a;
+  a.aircraft_id("heli1");
+  a.type_name("UH-60A");
+  a.position().z(4.57 + 1.5);
+  a.orientation().w(1.0);
+  rotorwash::ServerStatus last;
+  int grids = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(6)) {
+    a.sim_time(a.sim_time() + 0.02);
+    aw->write(&a);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    rotorwash::ServerStatus s;
+    rotorwash::HazardGrid g;
+    dds::SampleInfo info;
+    while (sr->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) last = s;
+    }
+    while (gr->take_next_sample(&g, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) ++grids;
+    }
+  }
+  signals.stop = 1;
+  loop.join();
+  p->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+  std::printf("realtime: frame %llu, %.2f Hz, fraction %.3f (p99 %.3f), overruns %llu, "
+              "wake elements %u, eval points %u, grids %d\n",
+              last.frame(), last.frame_rate_hz(), last.realtime_fraction(),
+              last.realtime_fraction_p99(), last.overruns(), last.wake_elements(),
+              last.eval_points(), grids);
+  EXPECT_NEAR(last.frame_rate_hz(), 17.2, 0.2);  // 4 blades x 27 rad/s / 2 pi.
+  EXPECT_EQ(last.aircraft_count(), 1u);
+  EXPECT_GT(grids, 0);
 }
 
 }  // namespace

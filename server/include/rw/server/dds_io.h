@@ -91,6 +91,10 @@ class DdsIo {
   // Disposes the instance of sample's key on an output topic.
   bool Dispose(IcdTopic topic, void* sample);
 
+  // Waits up to timeout_s (s) until every sample written on a reliable
+  // output topic was acknowledged by its matched readers; false on timeout.
+  bool WaitForAcks(IcdTopic topic, double timeout_s);
+
   // Waits until some reader has data or timeout_s (s) passes.
   void WaitForData(double timeout_s);
   // Moves the notices queued by DDS threads into *out (cleared first).

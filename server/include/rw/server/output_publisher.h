@@ -53,7 +53,8 @@ class OutputPublisher {
   // Disposes the PersonnelHazard of a person / WakeGeometry of an aircraft.
   void DisposePerson(const std::string& person_id);
   void DisposeWake(const std::string& aircraft_id);
-  // Disposes every instance published (status included).
+  // Disposes every instance published except ServerStatus (STOPPING stays
+  // its last sample).
   void DisposeAll();
 
   // Samples written that Fast DDS refused (never blocks: counted).
