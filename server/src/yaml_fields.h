@@ -1,9 +1,9 @@
 // Field-by-field reading of YAML config files with messages a user can act
 // on: "<file>: <field path>: <what is wrong>". Shared by the config loaders of
-// server/ (aircraft catalog, hazard config). Keys are checked against an
-// allowed list (typo protection), numbers must be finite, nothing is clamped.
-// The first error wins; later calls keep it. Not thread safe (one reader per
-// file); private to rw_server.
+// server/ (aircraft catalog, hazard, physics and object files). Keys are
+// checked against an allowed list (typo protection), numbers must be finite,
+// nothing is clamped. The first error wins; later calls keep it. Not thread
+// safe (one reader per file); private to rw_server.
 #ifndef RW_SERVER_YAML_FIELDS_H_
 #define RW_SERVER_YAML_FIELDS_H_
 
@@ -13,15 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "rw/server/cli_flags.h"  // FormatNumber.
+
 namespace rw::server {
 
 // Whether a field must be present. An optional field that is absent leaves
 // the output untouched (the struct's documented default); present, it must be
 // valid like a required one.
 enum class Presence { kRequired, kOptional };
-
-// Formats a double for messages with enough digits to see what was read.
-std::string FormatNumber(double v);
 
 // Returns where the config file `name` (e.g. "hazard.yaml") is:
 // $RW_CONFIG_DIR/name if RW_CONFIG_DIR is set and non-empty, else the source

@@ -49,3 +49,23 @@ rw_station_test(bad_inputs 103 120 NEEDS_DAEMON)
 rw_station_test(federation 104 150 NEEDS_DAEMON)
 rw_station_test(cable_swing 105 150 NEEDS_DAEMON)
 rw_station_test(realtime_rate 106 90 NEEDS_DAEMON)
+
+# ---- systemd unit and install rules (branch systemd) ----------------------
+# `cmake --install` into a DESTDIR stage puts binaries, config, catalog, DDS
+# profiles and the unit in their FHS places, and `systemd-analyze verify`
+# finds nothing to say about the installed rotorwashd.service. Skips (77)
+# without systemd-analyze.
+set(rw_installed_tools "")
+foreach(tool rotorwashd rotorwash-flow rotorwash-sim rotorwash-station)
+  if(TARGET ${tool})
+    list(APPEND rw_installed_tools ${tool})
+  endif()
+endforeach()
+string(REPLACE ";" "," rw_installed_tools "${rw_installed_tools}")
+add_test(NAME integration_systemd_unit
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/systemd_unit
+                 ${CMAKE_INSTALL_PREFIX} ${CMAKE_INSTALL_FULL_BINDIR}
+                 ${RW_INSTALL_CONFIG_DIR} ${RW_SYSTEMD_UNIT_DIR} "${rw_installed_tools}")
+set_tests_properties(integration_systemd_unit PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# ---- end systemd -----------------------------------------------------------
