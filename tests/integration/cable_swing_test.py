@@ -30,8 +30,11 @@ aircraft:
       - {t: 0, position: [0, 0, 10]}
       - {t: %g, position: [0, 0, 10]}
       - {t: %g, position: [0, %g, 10]}
+# A person: a PersonnelHazard every frame paces the lockstep until the cable
+# is there.
+personnel:
+  - {person_id: marshal, position: [0, 20, 0], heading_rad: 0}
 steps:
-  - flow_query: {query_id: pace, points: [[0, 0, 1]]}
   - advance: 0.5
   - objects:
       - {object_id: sling, shape: CABLE, dimensions: [0.0127, 0, %g], mass_kg: 2,

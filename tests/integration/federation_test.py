@@ -19,7 +19,7 @@ HUB_Z = 4.572
 HOLD_S, FADE_S = 1.0, 2.0
 NEW_THRESHOLDS = [10.0, 20.0, 30.0]
 
-config = h.daemon_config(clock="driven", grid_hz=2, status_hz=4, extra="""\
+config = h.daemon_config(clock="driven", grid_hz=2, wake_hz=4, status_hz=4, extra="""\
 aircraft:
   timeout_s: 0.25
   hold_s: %g
@@ -63,7 +63,7 @@ steps:
   - command: "cp daemon_hup.yaml daemon.yaml && kill -HUP $(cat daemon.pid)"
   - advance: 3
 """ % (HUB_Z, HUB_Z, HOLD_S + FADE_S + 1.0)
-crew = h.start_station("crew", crew_script, extra=["--skip", "wake_geometry"])
+crew = h.start_station("crew", crew_script)
 
 late = None
 if h.wait_for_step("crew", "late joiner now", timeout=60):
@@ -105,13 +105,21 @@ if silence:
             % [s["aircraft_count"] for s in before[-1:]])
     h.check(after and after[-1]["aircraft_count"] == 1, "one aircraft after hold and fade-out (%s)"
             % [s["aircraft_count"] for s in after[-1:]])
-    if before and after:
-        h.check(after[-1]["wake_elements"] < before[-1]["wake_elements"],
-                "wake elements dropped: %d -> %d" % (before[-1]["wake_elements"], after[-1]["wake_elements"]))
-    if during and before:
-        h.check(any(s["wake_elements"] < before[-1]["wake_elements"] for s in during),
-                "h2's wake shrinks during the fade-out (%s -> %s)"
-                % (before[-1]["wake_elements"], [s["wake_elements"] for s in during]))
+    # The fade, seen in h2's WakeGeometry: its circulation falls to zero over
+    # fade_out_s after timeout + hold, then the instance is disposed.
+    wakes = [w for w in h.read("crew", "wake_geometry", alive_only=False) if w["aircraft_id"] == "h2"]
+    gamma = [(w["wall"] - silence["wall"], max(abs(f["circulation_m2_s"]) for f in w["filaments"]))
+             for w in wakes if w["sample"] == "alive" and w["filaments"]]
+    pre = [g for t, g in gamma if t < 0]
+    fading = [(t, g) for t, g in gamma if 0.25 + HOLD_S + 0.2 < t]
+    h.check(pre and fading, "h2 WakeGeometry before the silence and during the fade (%d, %d samples)"
+            % (len(pre), len(fading)))
+    if pre and fading:
+        gs = [g for _, g in fading]
+        h.check(all(b <= a + 1e-9 for a, b in zip(gs, gs[1:])) and gs[-1] < 0.5 * pre[-1],
+                "h2's circulation fades: %.1f before, then %s m^2/s"
+                % (pre[-1], ["%.1f" % g for g in gs]))
+    h.check(any(w["sample"] != "alive" for w in wakes), "h2's WakeGeometry is disposed after the fade")
 
 # -- SIGHUP -----------------------------------------------------------------
 hup = next((s for s in steps if s["what"].startswith("command")), None)

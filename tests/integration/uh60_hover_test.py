@@ -47,15 +47,20 @@ aircraft:
     type: UH-60A
     keyframes:
       - {t: 0, position: [0, 0, %g]}
+# A person 28 m out: a PersonnelHazard every frame paces the lockstep.
+personnel:
+  - {person_id: marshal, position: [0, 28, 0], heading_rad: 0}
 steps:
   - environment: {site_id: site, wind: [0, 0, 0], air_density_kg_m3: 1.225}
-  - flow_query: {query_id: fwd, points: %s}
-  - flow_query: {query_id: rev, points: %s}
   - advance: %g
   - objects:
 %s
   - advance: %g
-""" % (HUB_Z, POINTS, POINTS[::-1], WARMUP_S, objects, RUN_S)
+  # Both queries before the next tick: answered in the same frame.
+  - flow_query: {query_id: fwd, points: %s}
+  - flow_query: {query_id: rev, points: %s}
+  - advance: 0.5
+""" % (HUB_Z, WARMUP_S, objects, RUN_S, POINTS, POINTS[::-1])
 
 daemon = h.start_daemon(h.daemon_config(clock="driven", grid_hz=2))
 rc = h.wait(h.start_station("crew", script, extra=["--skip", "wake_geometry"]), 180)
@@ -153,7 +158,9 @@ results = h.read("crew", "flow_result")
 fwd = {s["frame"]: s["velocities"] for s in results if s["query_id"] == "fwd"}
 rev = {s["frame"]: s["velocities"] for s in results if s["query_id"] == "rev"}
 common = sorted(set(fwd) & set(rev))
-h.check(len(common) > 10, "%d frames with both flow results" % len(common))
+h.check(len(fwd) >= 1 and len(rev) >= 1 and len(common) >= 1,
+        "both queries answered in the same frame (fwd frames %s, rev frames %s)" % (sorted(fwd), sorted(rev)))
+
 mirrored = all(
     all(abs(a - b) <= 1e-6 * (1 + abs(a)) for a, b in zip(fwd[f][i], rev[f][len(POINTS) - 1 - i]))
     for f in common for i in range(len(POINTS)))

@@ -283,7 +283,8 @@ Status Player::Wait(const WaitCondition& w, int step, int line) {
         if (!w.event_key.empty() && e.key != w.event_key) continue;
         if (!w.event_contains.empty() && e.key.find(w.event_contains) == std::string::npos &&
             e.message.find(w.event_contains) == std::string::npos &&
-            e.detail.find(w.event_contains) == std::string::npos) {
+            e.detail.find(w.event_contains) == std::string::npos &&
+            e.source_topic.find(w.event_contains) == std::string::npos) {
           continue;
         }
         ++n;

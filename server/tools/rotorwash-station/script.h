@@ -90,7 +90,7 @@ struct WaitCondition {
   int64_t count = 0;            // Samples of topic to wait for: new since the step began,
   bool total = false;           // or (total) since the station started.
   std::string status;           // ServerStatus.state name to wait for ("" = none).
-  std::string event_contains;   // An event (since the step began) whose key, message or detail
+  std::string event_contains;   // An event (since the step began) whose key, source_topic, message or detail
                                 // contains this text ("" = none).
   std::string event_key;        // ... and whose key equals this ("" = any key).
   int64_t event_count = 1;      // How many such events.
