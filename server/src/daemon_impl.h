@@ -60,6 +60,8 @@ class Daemon::Impl {
   // Inputs held between frames.
   physics::FrameInputs inputs_;
   std::map<std::string, physics::PersonInput> people_;
+  // The last accepted wire spec of each object (unchanged re-sends are ignored).
+  std::map<std::string, rotorwash::ObjectSpec> object_specs_;
   std::vector<physics::FlowQueryInput> queries_;  // Answered in the next frame.
   // Cables whose aircraft is not known yet, with the wall time they came.
   std::vector<std::pair<physics::ObjectSpec, double>> pending_cables_;

@@ -52,21 +52,32 @@ void Daemon::Impl::TakeInputs(double now_s) {
     physics::ObjectSpec spec;
     while (io_->TakeNext(IcdTopic::kObjectSpec, &s, &meta)) {
       if (!meta.valid) {
-        if (meta.disposed) physics::RemoveObject(*state_, meta.key);
+        if (meta.disposed) {
+          physics::RemoveObject(*state_, meta.key);
+          object_specs_.erase(meta.key);
+        }
         continue;
       }
+      // A station that re-sends an unchanged spec must not restart its object.
+      auto known = object_specs_.find(meta.key);
+      if (known != object_specs_.end() && known->second == s) continue;
       core::Status st = ConvertObjectSpec(*model_, s, &spec);
       if (st.ok() && !spec.attached_to.empty() && !aircraft_.Known(spec.attached_to)) {
         pending_cables_.emplace_back(spec, now_s);
         continue;
       }
       if (st.ok()) st = physics::UpsertObject(*model_, *state_, spec);
-      if (!st.ok()) Reject(IcdTopic::kObjectSpec, meta.key, st.message());
+      if (st.ok()) {
+        object_specs_[meta.key] = s;
+      } else {
+        Reject(IcdTopic::kObjectSpec, meta.key, st.message());
+      }
     }
     for (auto it = pending_cables_.begin(); it != pending_cables_.end();) {
       if (aircraft_.Known(it->first.attached_to)) {
         core::Status st = physics::UpsertObject(*model_, *state_, it->first);
         if (!st.ok()) Reject(IcdTopic::kObjectSpec, it->first.object_id, st.message());
+        // (Not remembered in object_specs_: a re-send of it is applied again.)
         it = pending_cables_.erase(it);
       } else if (now_s - it->second > kCableGraceS) {
         Reject(IcdTopic::kObjectSpec, it->first.object_id,
