@@ -229,6 +229,9 @@ core::Status Daemon::Impl::Run(DaemonSignals* signals, const ConfigLoader& reloa
         io_->WaitForData(kDrivenPollS);
         PublishStatusIfDue(clock_->NowS(), false);
         events_->Flush(SimTime());
+        // Waiting for the aircraft is the driven clock's normal state, not
+        // a stall: the loop is alive, so systemd's watchdog is fed.
+        if (notifier_ != nullptr) (void)notifier_->Watchdog();
         continue;
       }
       last_frame_wall_s_ = now;
