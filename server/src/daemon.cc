@@ -143,11 +143,10 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   HandleLifecycle();
   inputs_.personnel.clear();
   for (const auto& [id, p] : people_) inputs_.personnel.push_back(p);
-  inputs_.queries.swap(queries_);
-  queries_.clear();
+  inputs_.queries.clear();
+  for (const auto& [id, q] : queries_) inputs_.queries.push_back(q);
 
   physics::Step(*model_, *state_, inputs_, dt, &out_);
-  inputs_.queries.clear();
   const double sim_time = SimTime();
 
   publisher_->PublishFrame(out_, sim_time);

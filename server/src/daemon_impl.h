@@ -62,7 +62,8 @@ class Daemon::Impl {
   std::map<std::string, physics::PersonInput> people_;
   // The last accepted wire spec of each object (unchanged re-sends are ignored).
   std::map<std::string, rotorwash::ObjectSpec> object_specs_;
-  std::vector<physics::FlowQueryInput> queries_;  // Answered in the next frame.
+  // Standing flow queries: answered every frame until disposed (ICD).
+  std::map<std::string, physics::FlowQueryInput> queries_;
   // Cables whose aircraft is not known yet, with the wall time they came.
   std::vector<std::pair<physics::ObjectSpec, double>> pending_cables_;
   physics::FrameOutputs out_;

@@ -126,19 +126,28 @@ void Daemon::Impl::TakeInputs(double now_s) {
     rotorwash::FlowQuery s;
     physics::FlowQueryInput in;
     while (io_->TakeNext(IcdTopic::kFlowQuery, &s, &meta)) {
-      if (!meta.valid) continue;
-      core::Status st = ConvertFlowQuery(*model_, s, &in);
-      if (!st.ok()) {
-        Reject(IcdTopic::kFlowQuery, meta.key, st.message());
+      if (!meta.valid) {
+        if (meta.disposed && queries_.erase(meta.key) != 0) publisher_->DisposeQuery(meta.key);
         continue;
       }
-      // A newer query of the same id replaces one not answered yet.
-      auto it = std::find_if(queries_.begin(), queries_.end(),
-                             [&](const physics::FlowQueryInput& q) { return q.query_id == in.query_id; });
-      if (it != queries_.end()) {
-        *it = in;
+      core::Status st = ConvertFlowQuery(*model_, s, &in);
+      if (st.ok()) {
+        // The points of all standing queries are evaluated every frame.
+        long long total = in.points.cols();
+        for (const auto& [id, q] : queries_) {
+          if (id != in.query_id) total += q.points.cols();
+        }
+        if (total > config_.max_query_points) {
+          st = core::Status::Error("query points of all queries would be " +
+                                   std::to_string(total) + ", limit " +
+                                   std::to_string(config_.max_query_points) +
+                                   " (limits.max_query_points)");
+        }
+      }
+      if (st.ok()) {
+        queries_[in.query_id] = std::move(in);  // Replaces the query of the same id.
       } else {
-        queries_.push_back(in);
+        Reject(IcdTopic::kFlowQuery, meta.key, st.message());
       }
     }
   }

@@ -183,6 +183,12 @@ void OutputPublisher::DisposeWake(const std::string& aircraft_id) {
   io_->Dispose(IcdTopic::kWakeGeometry, &wake_);
 }
 
+void OutputPublisher::DisposeQuery(const std::string& query_id) {
+  if (queries_.erase(query_id) == 0) return;
+  SetString(flow_.query_id(), query_id);
+  io_->Dispose(IcdTopic::kFlowResult, &flow_);
+}
+
 void OutputPublisher::DisposeAll() {
   physics::FrameOutputs none;
   DisposeObjects(none);

@@ -1,7 +1,7 @@
 // Turns a frame's outputs (physics::FrameOutputs, the hazard grid, wake
 // filaments) into the ICD's output samples and writes them, at the rates
 // the daemon chooses: ObjectPose (every object, a cable's free end too),
-// CableState, PersonnelHazard and FlowResult every frame; HazardGrid and
+// CableState, PersonnelHazard and FlowResult (of every standing query) every frame; HazardGrid and
 // WakeGeometry when the caller says so. Hazard indices are computed here
 // from the float forces and float thresholds that go on the wire, so every
 // index a station receives agrees with the force_n and thresholds_n next to
@@ -53,6 +53,8 @@ class OutputPublisher {
   // Disposes the PersonnelHazard of a person / WakeGeometry of an aircraft.
   void DisposePerson(const std::string& person_id);
   void DisposeWake(const std::string& aircraft_id);
+  // Disposes the FlowResult of a query.
+  void DisposeQuery(const std::string& query_id);
   // Disposes every instance published except ServerStatus (STOPPING stays
   // its last sample).
   void DisposeAll();
