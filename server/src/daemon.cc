@@ -155,17 +155,19 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   }
   const int shed = status_.shed_level();
   const double grid_hz = config_.hazard_grid_hz * (shed >= 2 ? 0.25 : 1.0);
+  // Output rates run on site time: the same grids and wakes in either
+  // clock (driven frames come faster than the wall clock).
   if (config_.hazard_grid && out_.grid_sweep_complete &&
-      now_s - last_grid_publish_s_ >= 1.0 / grid_hz - 1e-9) {
+      sim_time - last_grid_publish_s_ >= 1.0 / grid_hz - 0.5 * dt) {
     publisher_->PublishHazardGrid(*state_, out_.frame, sim_time);
-    last_grid_publish_s_ = now_s;
+    last_grid_publish_s_ = sim_time;
   }
   if (config_.wake_geometry_hz > 0.0 && shed < 1 &&
-      now_s - last_wake_publish_s_ >= 1.0 / config_.wake_geometry_hz - 1e-9) {
+      sim_time - last_wake_publish_s_ >= 1.0 / config_.wake_geometry_hz - 0.5 * dt) {
     wake_ids_.clear();
     for (const physics::AircraftInput& a : inputs_.aircraft) wake_ids_.push_back(a.aircraft_id);
     publisher_->PublishWakes(*state_, wake_ids_, out_.frame);
-    last_wake_publish_s_ = now_s;
+    last_wake_publish_s_ = sim_time;
   }
   io_->DrainNotices(&notices_);
   for (const DdsNotice& n : notices_) {

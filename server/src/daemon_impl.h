@@ -72,7 +72,7 @@ class Daemon::Impl {
   bool time_origin_set_ = false;
   double time_origin_s_ = 0.0;
 
-  // Output rates (live).
+  // Site time (s) of the last grid / wake publication (output rates are live).
   double last_grid_publish_s_ = -1e300;
   double last_wake_publish_s_ = -1e300;
   std::vector<std::string> wake_ids_;
