@@ -1,6 +1,6 @@
 // Chunked, parallel direct sums over the vectorized kernels of
 // fmm_kernels.h: the body of AddInducedVelocityDirect (double precision) and
-// of the single-precision fast paths declared in rw/core/multipole.h.
+// of the single-precision reference sums declared in rw/core/fmm_reference.h.
 // Private to rw_core. Thread safe: scratch buffers are thread_local and grow
 // only (no allocation once they reached the largest source count).
 #ifndef RW_CORE_SRC_FMM_DIRECT_H_
@@ -24,6 +24,14 @@ inline constexpr int kDirectChunk = 256;
 // j in [0, m), by all segments of sources; single selects the float kernel.
 void DirectSegments(const SegmentSet& sources, CoreModel model, const double* targets, int m,
                     double* out, bool single, const ParallelFor& parallel_for);
+
+// Adds to velocities.col(j) (m/s) the velocity induced at targets.col(j) (m)
+// by all segments of sources (DirectSegments on Eigen columns).
+// REQUIRES: velocities.cols() == targets.cols(), both packed (outer stride 3).
+void AddSegmentsDirect(const SegmentSet& sources, CoreModel model,
+                       const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                       Eigen::Ref<Eigen::Matrix3Xd> velocities, bool single,
+                       const ParallelFor& parallel_for);
 
 // Adds to out the velocity (1/4 pi) sum alpha x r / |r|^3 of the particles
 // (positions, m; strengths alpha, m^3/s) at the m AoS targets.

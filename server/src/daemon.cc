@@ -143,11 +143,10 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   HandleLifecycle();
   inputs_.personnel.clear();
   for (const auto& [id, p] : people_) inputs_.personnel.push_back(p);
-  inputs_.queries.swap(queries_);
-  queries_.clear();
+  inputs_.queries.clear();
+  for (const auto& [id, q] : queries_) inputs_.queries.push_back(q);
 
   physics::Step(*model_, *state_, inputs_, dt, &out_);
-  inputs_.queries.clear();
   const double sim_time = SimTime();
 
   publisher_->PublishFrame(out_, sim_time);
@@ -156,17 +155,19 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   }
   const int shed = status_.shed_level();
   const double grid_hz = config_.hazard_grid_hz * (shed >= 2 ? 0.25 : 1.0);
+  // Output rates run on site time: the same grids and wakes in either
+  // clock (driven frames come faster than the wall clock).
   if (config_.hazard_grid && out_.grid_sweep_complete &&
-      now_s - last_grid_publish_s_ >= 1.0 / grid_hz - 1e-9) {
+      sim_time - last_grid_publish_s_ >= 1.0 / grid_hz - 0.5 * dt) {
     publisher_->PublishHazardGrid(*state_, out_.frame, sim_time);
-    last_grid_publish_s_ = now_s;
+    last_grid_publish_s_ = sim_time;
   }
   if (config_.wake_geometry_hz > 0.0 && shed < 1 &&
-      now_s - last_wake_publish_s_ >= 1.0 / config_.wake_geometry_hz - 1e-9) {
+      sim_time - last_wake_publish_s_ >= 1.0 / config_.wake_geometry_hz - 0.5 * dt) {
     wake_ids_.clear();
     for (const physics::AircraftInput& a : inputs_.aircraft) wake_ids_.push_back(a.aircraft_id);
     publisher_->PublishWakes(*state_, wake_ids_, out_.frame);
-    last_wake_publish_s_ = now_s;
+    last_wake_publish_s_ = sim_time;
   }
   io_->DrainNotices(&notices_);
   for (const DdsNotice& n : notices_) {
@@ -229,6 +230,9 @@ core::Status Daemon::Impl::Run(DaemonSignals* signals, const ConfigLoader& reloa
         io_->WaitForData(kDrivenPollS);
         PublishStatusIfDue(clock_->NowS(), false);
         events_->Flush(SimTime());
+        // Waiting for the aircraft is the driven clock's normal state, not
+        // a stall: the loop is alive, so systemd's watchdog is fed.
+        if (notifier_ != nullptr) (void)notifier_->Watchdog();
         continue;
       }
       last_frame_wall_s_ = now;

@@ -60,7 +60,10 @@ class Daemon::Impl {
   // Inputs held between frames.
   physics::FrameInputs inputs_;
   std::map<std::string, physics::PersonInput> people_;
-  std::vector<physics::FlowQueryInput> queries_;  // Answered in the next frame.
+  // The last accepted wire spec of each object (unchanged re-sends are ignored).
+  std::map<std::string, rotorwash::ObjectSpec> object_specs_;
+  // Standing flow queries: answered every frame until disposed (ICD).
+  std::map<std::string, physics::FlowQueryInput> queries_;
   // Cables whose aircraft is not known yet, with the wall time they came.
   std::vector<std::pair<physics::ObjectSpec, double>> pending_cables_;
   physics::FrameOutputs out_;
@@ -69,7 +72,7 @@ class Daemon::Impl {
   bool time_origin_set_ = false;
   double time_origin_s_ = 0.0;
 
-  // Output rates (live).
+  // Site time (s) of the last grid / wake publication (output rates are live).
   double last_grid_publish_s_ = -1e300;
   double last_wake_publish_s_ = -1e300;
   std::vector<std::string> wake_ids_;

@@ -52,21 +52,32 @@ void Daemon::Impl::TakeInputs(double now_s) {
     physics::ObjectSpec spec;
     while (io_->TakeNext(IcdTopic::kObjectSpec, &s, &meta)) {
       if (!meta.valid) {
-        if (meta.disposed) physics::RemoveObject(*state_, meta.key);
+        if (meta.disposed) {
+          physics::RemoveObject(*state_, meta.key);
+          object_specs_.erase(meta.key);
+        }
         continue;
       }
+      // A station that re-sends an unchanged spec must not restart its object.
+      auto known = object_specs_.find(meta.key);
+      if (known != object_specs_.end() && known->second == s) continue;
       core::Status st = ConvertObjectSpec(*model_, s, &spec);
       if (st.ok() && !spec.attached_to.empty() && !aircraft_.Known(spec.attached_to)) {
         pending_cables_.emplace_back(spec, now_s);
         continue;
       }
       if (st.ok()) st = physics::UpsertObject(*model_, *state_, spec);
-      if (!st.ok()) Reject(IcdTopic::kObjectSpec, meta.key, st.message());
+      if (st.ok()) {
+        object_specs_[meta.key] = s;
+      } else {
+        Reject(IcdTopic::kObjectSpec, meta.key, st.message());
+      }
     }
     for (auto it = pending_cables_.begin(); it != pending_cables_.end();) {
       if (aircraft_.Known(it->first.attached_to)) {
         core::Status st = physics::UpsertObject(*model_, *state_, it->first);
         if (!st.ok()) Reject(IcdTopic::kObjectSpec, it->first.object_id, st.message());
+        // (Not remembered in object_specs_: a re-send of it is applied again.)
         it = pending_cables_.erase(it);
       } else if (now_s - it->second > kCableGraceS) {
         Reject(IcdTopic::kObjectSpec, it->first.object_id,
@@ -115,19 +126,28 @@ void Daemon::Impl::TakeInputs(double now_s) {
     rotorwash::FlowQuery s;
     physics::FlowQueryInput in;
     while (io_->TakeNext(IcdTopic::kFlowQuery, &s, &meta)) {
-      if (!meta.valid) continue;
-      core::Status st = ConvertFlowQuery(*model_, s, &in);
-      if (!st.ok()) {
-        Reject(IcdTopic::kFlowQuery, meta.key, st.message());
+      if (!meta.valid) {
+        if (meta.disposed && queries_.erase(meta.key) != 0) publisher_->DisposeQuery(meta.key);
         continue;
       }
-      // A newer query of the same id replaces one not answered yet.
-      auto it = std::find_if(queries_.begin(), queries_.end(),
-                             [&](const physics::FlowQueryInput& q) { return q.query_id == in.query_id; });
-      if (it != queries_.end()) {
-        *it = in;
+      core::Status st = ConvertFlowQuery(*model_, s, &in);
+      if (st.ok()) {
+        // The points of all standing queries are evaluated every frame.
+        long long total = in.points.cols();
+        for (const auto& [id, q] : queries_) {
+          if (id != in.query_id) total += q.points.cols();
+        }
+        if (total > config_.max_query_points) {
+          st = core::Status::Error("query points of all queries would be " +
+                                   std::to_string(total) + ", limit " +
+                                   std::to_string(config_.max_query_points) +
+                                   " (limits.max_query_points)");
+        }
+      }
+      if (st.ok()) {
+        queries_[in.query_id] = std::move(in);  // Replaces the query of the same id.
       } else {
-        queries_.push_back(in);
+        Reject(IcdTopic::kFlowQuery, meta.key, st.message());
       }
     }
   }
