@@ -54,6 +54,8 @@ aircraft:
       - {t: 0, position: [100, 100, %g]}
 steps:
   - wait: {status: RUNNING, timeout_s: 15}
+  # A standing query 4 m under h2's disk: its downwash shows h2's wake fade.
+  - flow_query: {query_id: under_h2, points: [[104, 100, 2]]}
   - advance: 2
   - silence: h2
   - wait: {event_key: h2, timeout_s: 3, advance: true}
@@ -105,21 +107,21 @@ if silence:
             % [s["aircraft_count"] for s in before[-1:]])
     h.check(after and after[-1]["aircraft_count"] == 1, "one aircraft after hold and fade-out (%s)"
             % [s["aircraft_count"] for s in after[-1:]])
-    # The fade, seen in h2's WakeGeometry: its circulation falls to zero over
-    # fade_out_s after timeout + hold, then the instance is disposed.
-    wakes = [w for w in h.read("crew", "wake_geometry", alive_only=False) if w["aircraft_id"] == "h2"]
-    gamma = [(w["wall"] - silence["wall"], max(abs(f["circulation_m2_s"]) for f in w["filaments"]))
-             for w in wakes if w["sample"] == "alive" and w["filaments"]]
-    pre = [g for t, g in gamma if t < 0]
-    fading = [(t, g) for t, g in gamma if 0.25 + HOLD_S + 0.2 < t]
-    h.check(pre and fading, "h2 WakeGeometry before the silence and during the fade (%d, %d samples)"
-            % (len(pre), len(fading)))
-    if pre and fading:
-        gs = [g for _, g in fading]
-        h.check(all(b <= a + 1e-9 for a, b in zip(gs, gs[1:])) and gs[-1] < 0.5 * pre[-1],
-                "h2's circulation fades: %.1f before, then %s m^2/s"
-                % (pre[-1], ["%.1f" % g for g in gs]))
-    h.check(any(w["sample"] != "alive" for w in wakes), "h2's WakeGeometry is disposed after the fade")
+    # The fade, seen in the flow under h2: its downwash holds while h2 is
+    # held, falls over fade_out_s, and is gone after the fade.
+    flow = [(r["wall"] - silence["wall"], -r["velocities"][0][2])
+            for r in h.read("crew", "flow_result") if r["query_id"] == "under_h2"]
+    t_fade = 0.25 + HOLD_S
+    held = [w for t, w in flow if 0 < t < t_fade - 0.1]
+    fading = [w for t, w in flow if t_fade + 0.3 < t < t_fade + FADE_S - 0.3]
+    gone = [w for t, w in flow if t > t_fade + FADE_S + 0.5]
+    h.check(held and fading and gone, "flow under h2 while held, fading and after (%d, %d, %d results)"
+            % (len(held), len(fading), len(gone)))
+    if held and fading and gone:
+        h.check(held[-1] > 2.0, "downwash under h2 while it is held: %.2f m/s" % held[-1])
+        h.check(fading[-1] < 0.8 * held[-1] and min(fading) < max(fading),
+                "it falls during the fade-out (%.2f -> %.2f m/s)" % (fading[0], fading[-1]))
+        h.check(abs(gone[-1]) < 0.1 * held[-1], "and is gone after it (%.3f m/s)" % gone[-1])
 
 # -- SIGHUP -----------------------------------------------------------------
 hup = next((s for s in steps if s["what"].startswith("command")), None)

@@ -74,7 +74,7 @@ objs_yaml = h.write("objects.yaml", "".join(
     for i, m, (x, y) in BOXES))
 sim = subprocess.run([os.path.join(h.bin_dir, "rotorwash-sim"), "--aircraft", "UH-60A",
                       "--hub", "0,0,%g" % HUB_Z, "--objects", objs_yaml, "--duration", str(RUN_S),
-                      "--warmup", str(WARMUP_S), "--frame-step", "5", "--out", h.path("sim")],
+                      "--warmup", str(WARMUP_S), "--out", h.path("sim")],
                      capture_output=True, text=True, env=h.env)
 h.check(sim.returncode == 0, "rotorwash-sim ran (%s)" % sim.stderr.strip()[-300:])
 
