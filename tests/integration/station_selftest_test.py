@@ -49,14 +49,43 @@ steps:
   - wait: {seconds: 1.5}
 """
 
-# A bad script: exit 2, the message names the line and the key.
-bad = h.write("bad.yaml", "steps:\n  - advance: 1\n  - wait: {topic: object_pose, count: x}\n")
+# Bad scripts: exit 2, the message names the line and the key.
+BAD_SCRIPTS = [
+    ("steps:\n  - advance: 1\n  - wait: {topic: object_pose, count: x}\n",
+     ":3:", "steps[1].wait.count: must be an integer"),
+    ("rate_hz: 30\nlockstp: true\n", ":2:", "lockstp: unknown key"),
+    ("aircraft:\n  - id: a\n    type: UH-60A\n    keyframes:\n      - {t: 1, position: [0, 0, 5]}\n"
+     "      - {t: 1, position: [1, 0, 5]}\n", ":6:", "keyframes[1].t: keyframe times must increase"),
+    ("aircraft:\n  - id: a\n    type: NOPE\n    keyframes: [{t: 0, position: [0, 0, 5]}]\n",
+     ":2:", "aircraft[0].weight_n: required"),
+    ("steps:\n  - objects:\n      - {object_id: b, shape: BOX, dimensions: [1, 1], mass_kg: 1,"
+     " initial_position: [0, 0, 0]}\n", ":3:", "steps[0].objects[0].dimensions: must be a list of 3 numbers"),
+    ("steps:\n  - objects:\n      - {object_id: %s, shape: BOX, dimensions: [1, 1, 1], mass_kg: 1,"
+     " initial_position: [0, 0, 0]}\n" % ("x" * 65), ":3:", "object_id: is 65 characters"),
+    ("steps:\n  - jump: 3\n", ":2:", "steps[0].jump: unknown step"),
+    ("steps:\n  - silence: ghost\n", ":2:", "is not an aircraft of this script"),
+    ("steps:\n  - publish: {topic: object_pose, sample: {}}\n", ":2:", "must be an input topic"),
+    ("clock: realtime\nlockstep: true\n", ":2:", "lockstep: needs clock: driven"),
+    ("steps: [\n", ":", "not valid YAML"),
+]
 import subprocess, os
-r = subprocess.run([os.path.join(h.bin_dir, "rotorwash-station"), "check", bad],
-                   capture_output=True, text=True, env=h.env)
-h.check(r.returncode == 2, "bad script exits 2 (got %d)" % r.returncode)
-h.check(":3:" in r.stderr and "steps[1].wait.count" in r.stderr,
-        "bad script message names line 3 and steps[1].wait.count: %s" % r.stderr.strip())
+station = os.path.join(h.bin_dir, "rotorwash-station")
+for i, (text, line, what) in enumerate(BAD_SCRIPTS):
+    path = h.write("bad%d.yaml" % i, text)
+    r = subprocess.run([station, "check", path], capture_output=True, text=True, env=h.env)
+    h.check(r.returncode == 2 and (path + line) in r.stderr and what in r.stderr,
+            "bad script %d exits 2 naming %s%s and \"%s\": %s" % (i, os.path.basename(path), line, what,
+                                                              r.stderr.strip()))
+r = subprocess.run([station, "run", path, "--domain", "999"], capture_output=True, text=True, env=h.env)
+h.check(r.returncode == 2, "bad command line exits 2 (%s)" % r.stderr.strip().splitlines()[0])
+
+# Every shipped station script parses.
+scenarios = os.path.join(h.source_dir, "config", "scenarios")
+for name in sorted(os.listdir(scenarios)):
+    if name.startswith("station_") and name.endswith(".yaml"):
+        r = subprocess.run([station, "check", os.path.join(scenarios, name)], capture_output=True,
+                           text=True, env=h.env)
+        h.check(r.returncode == 0, "shipped script %s parses: %s" % (name, (r.stdout + r.stderr).strip()))
 
 rec = h.start_station("recorder", recorder, extra=["--record-inputs"])
 h.station("player", player, timeout=60)
