@@ -26,9 +26,10 @@ endif()
 # see each other. Each test is a python3 driver (station_harness.py) run as
 #   python3 TEST.py BIN_DIR SOURCE_DIR WORK_DIR DOMAIN_ID
 find_package(Python3 COMPONENTS Interpreter)
-# rw_station_test(<name> <domain id> <timeout s> [NEEDS_DAEMON]).
+# rw_station_test(<name> <domain id> <timeout s> [NEEDS_DAEMON] [SERIAL]).
+# SERIAL: the test measures wall-clock timing, so ctest -j runs it alone.
 function(rw_station_test name domain timeout)
-  cmake_parse_arguments(ARG "NEEDS_DAEMON" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "NEEDS_DAEMON;SERIAL" "" "" ${ARGN})
   if(NOT Python3_Interpreter_FOUND OR NOT TARGET rotorwash-station)
     return()
   endif()
@@ -40,6 +41,9 @@ function(rw_station_test name domain timeout)
                    ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/${name} ${domain})
   set_tests_properties(integration_${name} PROPERTIES TIMEOUT ${timeout} LABELS station)
+  if(ARG_SERIAL)
+    set_tests_properties(integration_${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endfunction()
 
 rw_station_test(station_selftest 100 90)
@@ -48,7 +52,7 @@ rw_station_test(uh60_hover 102 240 NEEDS_DAEMON)
 rw_station_test(bad_inputs 103 120 NEEDS_DAEMON)
 rw_station_test(federation 104 150 NEEDS_DAEMON)
 rw_station_test(cable_swing 105 150 NEEDS_DAEMON)
-rw_station_test(realtime_rate 106 90 NEEDS_DAEMON)
+rw_station_test(realtime_rate 106 90 NEEDS_DAEMON SERIAL)
 
 # ---- systemd unit and install rules (branch systemd) ----------------------
 # `cmake --install` into a DESTDIR stage puts binaries, config, catalog, DDS
