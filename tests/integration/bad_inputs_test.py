@@ -77,9 +77,9 @@ steps:
   - flow_query: {query_id: bad_points, points: %s}
   - flow_query: {query_id: bad_point_nan, points: [[0, 0, 1], [nan, 0, 1]]}
   - environment: {site_id: site, wind: [0, 0, 0], air_density_kg_m3: -1}
+  # Longer than the 1 s the daemon gives a cable to find its aircraft.
   - advance: %g
-  # The daemon gives a cable 1 s to find its aircraft before rejecting it.
-  - wait: {event_key: bad_hook, timeout_s: 5}
+  - wait: {seconds: 0.5}
 """ % (RATE, HUB_Z, "\n".join(good), "\n".join(bad_objects.values()),
        aircraft("bad_type", type_name="NO-SUCH-TYPE"), int(STORM_S * RATE),
        aircraft("bad_ac_nan", pos=("nan", 0, HUB_Z)),
