@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libsystemd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 iproute2
+  cyclonedds-dev cyclonedds-tools   # the other-vendor station of the integration tests
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
 )
 
