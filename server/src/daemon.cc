@@ -149,6 +149,7 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   physics::Step(*model_, *state_, inputs_, dt, &out_);
   const double sim_time = SimTime();
 
+  const double t_publish = clock_->NowS();
   publisher_->PublishFrame(out_, sim_time);
   for (const physics::SiteEvent& e : out_.events) {
     Event(EventSeverity::kWarning, SiteEventTopic(e.source), e.key, e.message, "");
@@ -184,6 +185,13 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   events_->Flush(sim_time);
 
   const double compute_s = clock_->NowS() - t_start;
+  timing_sum_.wake_s += out_.timing.wake_s;
+  timing_sum_.flow_s += out_.timing.flow_s;
+  timing_sum_.world_s += out_.timing.world_s;
+  timing_sum_.hazard_s += out_.timing.hazard_s;
+  timing_sum_.total_s += compute_s;
+  publish_sum_s_ += clock_->NowS() - t_publish;
+  ++timed_frames_;
   const ServerStateKind before = status_.state();
   if (before == ServerStateKind::kStarting) status_.SetState(ServerStateKind::kRunning);
   const bool overrun = status_.RecordFrame(compute_s, dt, clock_->NowS());
@@ -252,6 +260,17 @@ core::Status Daemon::Impl::Run(DaemonSignals* signals, const ConfigLoader& reloa
 }
 
 void Daemon::Impl::Shutdown() {
+  if (timed_frames_ > 0) {
+    const double k = 1e3 / static_cast<double>(timed_frames_);
+    std::fprintf(stderr,
+                 "rotorwashd: %lld frames, mean ms per frame: wake %.2f, flow batch %.2f, "
+                 "world %.2f, hazard %.2f, publish %.2f, total %.2f (%d objects, %d wake "
+                 "elements, %d eval points at the end)\n",
+                 timed_frames_, timing_sum_.wake_s * k, timing_sum_.flow_s * k,
+                 timing_sum_.world_s * k, timing_sum_.hazard_s * k, publish_sum_s_ * k,
+                 timing_sum_.total_s * k, physics::SiteObjectCount(*state_), out_.wake_elements,
+                 out_.eval_points);
+  }
   status_.SetState(ServerStateKind::kStopping);
   if (notifier_ != nullptr) (void)notifier_->Stopping();
   PublishStatusIfDue(clock_->NowS(), true);

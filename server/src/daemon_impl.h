@@ -81,6 +81,10 @@ class Daemon::Impl {
   std::vector<double> sim_times_;
   std::vector<DdsNotice> notices_;
   int last_reload_ = 0;
+  // Sums of the frames' timings (s), reported at the stop.
+  physics::FrameTiming timing_sum_;
+  double publish_sum_s_ = 0.0;
+  long long timed_frames_ = 0;
   double last_frame_wall_s_ = -1e300;
 };
 
