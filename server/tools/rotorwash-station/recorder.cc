@@ -252,6 +252,10 @@ void Recorder::OnObjectPose(const rotorwash::ObjectPose& s, const std::string& s
 }
 
 void Recorder::OnCableState(const rotorwash::CableState& s, const std::string& state) {
+  if (files_.count("cable_state") == 0) {  // Skipped: count it, spare the formatting.
+    Record("cable_state", s.object_id().to_string(), "", state, s.sim_time());
+    return;
+  }
   Json j;
   j.Str("object_id", s.object_id().to_string());
   if (state == "alive") {
@@ -261,6 +265,10 @@ void Recorder::OnCableState(const rotorwash::CableState& s, const std::string& s
 }
 
 void Recorder::OnHazardGrid(const rotorwash::HazardGrid& s, const std::string& state) {
+  if (files_.count("hazard_grid") == 0) {  // Skipped: count it, spare the formatting.
+    Record("hazard_grid", s.site_id().to_string(), "", state, s.sim_time());
+    return;
+  }
   Json j;
   j.Str("site_id", s.site_id().to_string());
   if (state == "alive") {
@@ -283,6 +291,10 @@ void Recorder::OnPersonnelHazard(const rotorwash::PersonnelHazard& s, const std:
 }
 
 void Recorder::OnWakeGeometry(const rotorwash::WakeGeometry& s, const std::string& state) {
+  if (files_.count("wake_geometry") == 0) {  // Skipped: count it, spare the formatting.
+    Record("wake_geometry", s.aircraft_id().to_string(), "", state, std::nullopt);
+    return;
+  }
   Json j;
   j.Str("aircraft_id", s.aircraft_id().to_string());
   if (state == "alive") {
