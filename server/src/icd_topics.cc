@@ -3,6 +3,7 @@
 
 #include <fastdds/dds/topic/TopicDescription.hpp>
 
+#include <algorithm>
 #include <cassert>
 #include <string>
 
@@ -52,6 +53,21 @@ constexpr std::array<IcdTopicInfo, kIcdTopicCount> kTable = {{
 // (keep-last histories never need to wait; this bounds the worst case).
 constexpr double kDaemonMaxBlockingS = 0.005;
 
+// Instances one writer or reader may hold. Fast DDS's default of 10 refuses
+// the 11th object, person or query (write fails, the reader drops it); the
+// daemon's own limits (limits.*) are far below this bound.
+constexpr int32_t kMaxInstances = 100000;
+
+// Resource limits consistent with a KEEP_LAST history of depth per instance.
+dds::ResourceLimitsQosPolicy ResourceLimits(const IcdTopicInfo& info) {
+  dds::ResourceLimitsQosPolicy r;
+  r.max_instances = info.key[0] == '\0' ? 1 : kMaxInstances;
+  r.max_samples_per_instance = info.history_depth;
+  r.max_samples = r.max_instances * info.history_depth;
+  r.allocated_samples = std::min(r.max_samples, 100);
+  return r;
+}
+
 dds::ReliabilityQosPolicyKind ReliabilityKind(IcdReliability r) {
   return r == kRel ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
 }
@@ -90,6 +106,7 @@ dds::DataWriterQos IcdWriterQos(IcdTopic topic, IcdRole role) {
   qos.durability().kind = DurabilityKind(info.durability);
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = info.history_depth;
+  qos.resource_limits() = ResourceLimits(info);
   if (info.deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(info.deadline_s);
   qos.data_sharing().off();
   if (role == IcdRole::kDaemon) {
@@ -106,6 +123,7 @@ dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role) {
   qos.durability().kind = DurabilityKind(info.durability);
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = info.history_depth;
+  qos.resource_limits() = ResourceLimits(info);
   // The daemon times out silent aircraft itself (ICD QoS notes): requesting
   // a deadline would refuse stations that offer none.
   const bool request_deadline = info.deadline_s > 0.0 && role != IcdRole::kDaemon;

@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "rotorwash/rotorwash.h"
@@ -111,9 +112,14 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
     returned = true;
   });
 
-  rotorwash::ObjectSpec good = Box("box1", 50.0);
+  // 12 boxes: more instances than Fast DDS's default resource limit (10).
+  constexpr int kBoxes = 12;
+  for (int i = 0; i < kBoxes; ++i) {
+    rotorwash::ObjectSpec good = Box("box" + std::to_string(i), 50.0);
+    good.initial_position().y(2.0 * i);
+    ASSERT_TRUE(station.w[IcdTopic::kObjectSpec]->write(&good)) << i;
+  }
   rotorwash::ObjectSpec bad = Box("bad1", 0.0);
-  station.w[IcdTopic::kObjectSpec]->write(&good);
   rotorwash::AircraftState a;
   a.aircraft_id("heli1");
   a.type_name("UH-60A");
@@ -149,7 +155,9 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
   // Frames ran (1 s of sim time at 17.2 Hz, minus discovery) and box1 got poses.
   EXPECT_GT((*daemon)->frames(), 5);
   ASSERT_FALSE(poses.empty());
-  EXPECT_EQ(std::string(poses.back().object_id().c_str()), "box1");
+  std::set<std::string> posed;
+  for (const auto& p : poses) posed.insert(p.object_id().c_str());
+  EXPECT_EQ(posed.size(), static_cast<size_t>(kBoxes));
   EXPECT_GT(poses.back().frame(), 0u);
   // The bad box: one event naming it, its repeats coalesced (not 50 events).
   int bad_events = 0;

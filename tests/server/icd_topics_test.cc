@@ -84,6 +84,12 @@ TEST(IcdTopicsTest, ReadersNeverRequestMoreThanWritersOffer) {
     EXPECT_LE(r.durability().kind, w.durability().kind) << info.name;
     EXPECT_GE(r.deadline().period, w.deadline().period) << info.name;
     EXPECT_EQ(w.data_sharing().kind(), dds::OFF) << info.name;
+    // Far more than the 10 instances Fast DDS allows by default.
+    if (info.key[0] != '\0') {
+      EXPECT_GE(w.resource_limits().max_instances, 10000) << info.name;
+      EXPECT_GE(r.resource_limits().max_instances, 10000) << info.name;
+    }
+    EXPECT_GE(w.resource_limits().max_samples_per_instance, w.history().depth) << info.name;
     EXPECT_EQ(r.data_sharing().kind(), dds::OFF) << info.name;
   }
 }

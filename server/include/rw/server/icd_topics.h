@@ -13,6 +13,8 @@
 //   daemon detects a silent aircraft with its own timer), so a station that
 //   offers no deadline still matches. Station readers of the daemon's output
 //   topics request what the table offers.
+// - Resource limits allow 100,000 instances per entity (Fast DDS's default
+//   of 10 would refuse the 11th object), KEEP_LAST depth per instance.
 // - Data sharing is off on every entity (Fast DDS 2.9 refuses it for keyed
 //   types, and the ICD types are keyed); transport is whatever the
 //   participant's XML profile says (UDP on 127.0.0.1 plus shared memory).
