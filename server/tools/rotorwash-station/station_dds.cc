@@ -112,15 +112,6 @@ class WriterListener : public dds::DataWriterListener {
   std::string topic_;
 };
 
-// Fast DDS 2.9's default resource limits allow 10 instances per reader and
-// writer (ResourceLimitsQosPolicy::max_instances), far fewer than a site's
-// objects: samples of further instances are refused. Lifted here (0 =
-// unlimited) until icd_topics.cc does it for every participant.
-void LiftInstanceLimit(dds::ResourceLimitsQosPolicy* limits) {
-  limits->max_instances = 0;
-  limits->max_samples = 0;
-}
-
 }  // namespace
 
 struct StationDds::Impl {
@@ -141,10 +132,8 @@ struct StationDds::Impl {
     const std::string name = server::TopicInfo(topic).name;
     auto listener = std::make_unique<RecordingListener<T>>(name, std::move(cb), std::move(get_key),
                                                            std::move(set_key));
-    dds::DataReaderQos qos = server::IcdReaderQos(topic, role);
-    LiftInstanceLimit(&qos.resource_limits());
     dds::DataReader* r = subscriber->create_datareader(
-        t.value(), qos, listener.get(),
+        t.value(), server::IcdReaderQos(topic, role), listener.get(),
         dds::StatusMask::data_available() << dds::StatusMask::requested_incompatible_qos());
     if (r == nullptr) return Status::Error("cannot create the reader of " + name);
     reader_listeners.push_back(std::move(listener));
@@ -181,7 +170,6 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     if (!topic.ok()) return topic.status();
     auto listener = std::make_unique<WriterListener>(InputTopicName(t));
     dds::DataWriterQos qos = server::IcdWriterQos(ToIcd(t), server::IcdRole::kStation);
-    LiftInstanceLimit(&qos.resource_limits());
     if (auto o = options.writer_qos.find(t); o != options.writer_qos.end()) {
       if (o->second.reliable) {
         qos.reliability().kind =
