@@ -133,7 +133,7 @@ if grids:
     idx, force, thr = g["index"], g["force_n"], g["thresholds_n"]
     h.check(len(idx) == nx * ny and len(force) == nx * ny and len(thr) == 3,
             "grid %d x %d with %d indices, %d forces, %d thresholds" % (nx, ny, len(idx), len(force), len(thr)))
-    beyond, beyond_bad, inner, inner_bad, disagree = 0, 0, 0, 0, []
+    beyond, beyond_bad, inner, inner_bad, disagree, band = 0, 0, 0, 0, [], []
     for iy in range(ny):
         for ix in range(nx):
             i = ix + nx * iy
@@ -148,8 +148,11 @@ if grids:
             if R < r < 2 * R:
                 inner += 1
                 inner_bad += idx[i] < 2
+                band.append(force[i])
     h.check(beyond > 0 and beyond_bad == 0, "index 0 in all %d cells beyond 5 R (%d not)" % (beyond, beyond_bad))
-    h.check(inner > 0 and inner_bad == 0, "index >= 2 in all %d cells between 1 R and 2 R (%d not)" % (inner, inner_bad))
+    h.check(inner > 0 and inner_bad == 0,
+            "index >= 2 in all %d cells between 1 R and 2 R (%d not; force there %.0f..%.0f N, "
+            "index 2 from %.0f N)" % (inner, inner_bad, min(band or [0]), max(band or [0]), thr[1]))
     h.check(not disagree, "every cell's index agrees with force_n and thresholds %s (%d do not: %s)"
             % (thr, len(disagree), disagree[:5]))
 
