@@ -47,7 +47,9 @@ if window and poses:
         frames = [s["frame"] for s in w]
         h.check(len(set(frames)) == len(frames) and sorted(frames) == frames,
                 "frames increase (%d poses)" % len(frames))
-    status = h.read("crew", "server_status")
+    # The status of the window (the station's disposal at its end sends the
+    # daemon back to its idle rate).
+    status = [s for s in h.read("crew", "server_status") if window["rt"] < s["rt"] <= poses[-1]["rt"]]
     if status:
         h.check(abs(status[-1]["frame_rate_hz"] / BLADE_PASSAGE_HZ - 1) < 0.01,
                 "ServerStatus.frame_rate_hz %.3f" % status[-1]["frame_rate_hz"])

@@ -171,14 +171,15 @@ int main(int argc, char** argv) {
       message = status.message();
       std::fprintf(stderr, "rotorwash-station: %s\n", message.c_str());
     }
+    if (!player.crashed()) player.DisposeOwn();
     if (player.crashed()) {
       // A crashing station: nothing is disposed or unregistered.
       recorder.value()->WriteSummary(exit_code, "crashed on purpose");
       std::fflush(nullptr);
       _exit(exit_code);
     }
-    // dds goes out of scope here: writers unregister (and dispose) their
-    // instances, readers stop, before the recorder closes its files.
+    // dds goes out of scope here: the entities are deleted before the
+    // recorder closes its files.
   }
   recorder.value()->WriteSummary(exit_code, message);
   return exit_code;

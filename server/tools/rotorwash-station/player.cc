@@ -131,6 +131,20 @@ Player::Player(const Script& script, StationDds* dds, Recorder* recorder,
 
 Status Player::Interrupted() const { return Status::Error("interrupted by a signal"); }
 
+Status Player::Write(const RawSample& sample) {
+  written_[sample.topic].insert(sample.Key());
+  return dds_->Write(sample);
+}
+
+void Player::DisposeOwn() {
+  if (!dispose_at_end_) return;
+  for (const auto& [topic, keys] : written_) {
+    if (topic == InputTopic::kEnvironment) continue;
+    for (const std::string& key : keys) (void)dds_->Dispose(topic, key);
+  }
+  dds_->WaitForAcks(1.0);
+}
+
 Status Player::Tick(long long k) {
   const double t = TickTime(k);
   for (const AircraftScript& a : script_.aircraft) {
@@ -138,19 +152,19 @@ Status Player::Tick(long long k) {
     RawSample r;
     r.topic = InputTopic::kAircraftState;
     r.aircraft = SampleAircraft(a, t);
-    if (Status s = dds_->Write(r); !s.ok()) return s;
+    if (Status s = Write(r); !s.ok()) return s;
   }
   for (const auto& [id, p] : personnel_) {
     RawSample r;
     r.topic = InputTopic::kPersonnelState;
     r.person = p;
-    if (Status s = dds_->Write(r); !s.ok()) return s;
+    if (Status s = Write(r); !s.ok()) return s;
   }
   for (Repeat& rep : repeats_) {
     if (rep.sample.topic == InputTopic::kAircraftState && !rep.sample.aircraft_sim_time_given) {
       rep.sample.aircraft.sim_time(t);
     }
-    if (Status s = dds_->Write(rep.sample); !s.ok()) return s;
+    if (Status s = Write(rep.sample); !s.ok()) return s;
     --rep.remaining;
   }
   repeats_.erase(std::remove_if(repeats_.begin(), repeats_.end(),
@@ -172,13 +186,13 @@ Status Player::Republish() {
     RawSample r;
     r.topic = InputTopic::kAircraftState;
     r.aircraft = SampleAircraft(a, t);
-    if (Status s = dds_->Write(r); !s.ok()) return s;
+    if (Status s = Write(r); !s.ok()) return s;
   }
   for (const auto& [id, p] : personnel_) {
     RawSample r;
     r.topic = InputTopic::kPersonnelState;
     r.person = p;
-    if (Status s = dds_->Write(r); !s.ok()) return s;
+    if (Status s = Write(r); !s.ok()) return s;
   }
   return Status::Ok();
 }
@@ -355,7 +369,7 @@ Status Player::RunStep(const Step& s, int index, bool* end) {
         }
         log(std::string("publish ") + InputTopicName(r.topic) + " " + r.Key() +
             (s.repeat > 1 ? " x" + std::to_string(s.repeat) : ""));
-        if (Status st = dds_->Write(r); !st.ok()) return st;
+        if (Status st = Write(r); !st.ok()) return st;
         if (s.repeat > 1) repeats_.push_back({r0, s.repeat - 1});
       }
       return Status::Ok();
@@ -364,7 +378,7 @@ Status Player::RunStep(const Step& s, int index, bool* end) {
       for (const RawSample& r : s.samples) {
         log("personnel " + r.Key());
         personnel_[r.Key()] = r.person;
-        if (Status st = dds_->Write(r); !st.ok()) return st;
+        if (Status st = Write(r); !st.ok()) return st;
       }
       return Status::Ok();
     case Step::Kind::kSilence:
@@ -379,6 +393,7 @@ Status Player::RunStep(const Step& s, int index, bool* end) {
       log(std::string("dispose ") + InputTopicName(s.topic) + " " + s.key);
       if (s.topic == InputTopic::kAircraftState) silenced_.insert(s.key);
       if (s.topic == InputTopic::kPersonnelState) personnel_.erase(s.key);
+      written_[s.topic].erase(s.key);
       return dds_->Dispose(s.topic, s.key);
     case Step::Kind::kWait:
       log("wait");
@@ -412,6 +427,7 @@ Status Player::RunStep(const Step& s, int index, bool* end) {
     case Step::Kind::kEnd:
       log(s.crash ? "end (crash)" : "end");
       crashed_ = s.crash;
+      dispose_at_end_ = s.dispose;
       *end = true;
       return Status::Ok();
   }

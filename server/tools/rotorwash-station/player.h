@@ -50,6 +50,13 @@ class Player {
   // Returns true if the script ended with `end: {crash: true}`.
   bool crashed() const { return crashed_; }
 
+  // Disposes the aircraft, objects, persons and flow queries this station
+  // wrote (not the environment, which is the site's), unless the script ended
+  // with `end: {dispose: false}`, and waits up to 1 s for the reliable ones to
+  // be acknowledged. Call once after Run (whatever it returned), except after
+  // a crash.
+  void DisposeOwn();
+
  private:
   using Clock = std::chrono::steady_clock;
 
@@ -85,7 +92,12 @@ class Player {
     int remaining;
   };
   std::vector<Repeat> repeats_;
+  // Writes sample and remembers its instance (for DisposeOwn).
+  core::Status Write(const RawSample& sample);
+
+  std::map<InputTopic, std::set<std::string>> written_;
   bool crashed_ = false;
+  bool dispose_at_end_ = true;
 };
 
 }  // namespace rw::station

@@ -718,10 +718,11 @@ class Parser {
     } else if (kind == "end") {
       st.kind = Step::Kind::kEnd;
       if (v.IsMap()) {
-        CheckKeys(v, key, {"crash"});
+        CheckKeys(v, key, {"crash", "dispose"});
         if (Has(v, "crash")) st.crash = Bool(v["crash"], Join(key, "crash"));
+        if (Has(v, "dispose")) st.dispose = Bool(v["dispose"], Join(key, "dispose"));
       } else if (!v.IsNull()) {
-        Fail(v, key, "must be empty or a map {crash}");
+        Fail(v, key, "must be empty or a map {crash, dispose}");
       }
     } else {
       Fail(n.begin()->first, key,

@@ -128,6 +128,7 @@ struct Step {
   std::string key;                    // kSilence, kResume, kDispose.
   WaitCondition wait;                 // kWait.
   bool crash = false;                 // kEnd.
+  bool dispose = true;                // kEnd: dispose this station's instances on the way out.
 };
 
 // A whole script.

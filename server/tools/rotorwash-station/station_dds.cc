@@ -265,6 +265,14 @@ Status StationDds::Dispose(InputTopic topic, const std::string& key) {
   return Status::Ok();
 }
 
+void StationDds::WaitForAcks(double timeout_s) {
+  for (auto& [topic, w] : impl_->writers) {
+    if (w->get_qos().reliability().kind == dds::RELIABLE_RELIABILITY_QOS) {
+      (void)w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s));
+    }
+  }
+}
+
 int StationDds::Matched(InputTopic topic) const {
   dds::PublicationMatchedStatus status;
   impl_->writers.at(topic)->get_publication_matched_status(status);

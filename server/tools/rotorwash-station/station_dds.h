@@ -42,6 +42,9 @@ class StationDds {
   core::Status Write(const RawSample& sample);
   // Disposes instance key of topic.
   core::Status Dispose(InputTopic topic, const std::string& key);
+  // Waits up to timeout_s (s) until the reliable writers' samples (and
+  // disposes) are acknowledged by their readers.
+  void WaitForAcks(double timeout_s);
   // Returns the number of readers matched by the writer of topic.
   int Matched(InputTopic topic) const;
   // Leaks the participant on purpose, so that its destructor does not clean up
