@@ -2,7 +2,9 @@
 // (domain 62): a station participant drives a hovering UH-60A in driven
 // clock, publishes a box and a bad box, and receives ObjectPose every frame,
 // ServerStatus (RUNNING, then STOPPING) and one coalesced event for the bad
-// box. The multi-process tests are tests/integration/.
+// box; a realtime hover runs at the blade-passage rate (domain 63); a reload
+// applies the live keys and names the others (domain 64). The multi-process
+// tests are tests/integration/.
 #include "rw/server/daemon.h"
 
 #include <gtest/gtest.h>
@@ -248,6 +250,65 @@ TEST(DaemonTest, RealtimeHoverRunsAtTheBladePassageRate) {
   EXPECT_NEAR(last.frame_rate_hz(), 17.2, 0.2);  // 4 blades x 27 rad/s / 2 pi.
   EXPECT_EQ(last.aircraft_count(), 1u);
   EXPECT_GT(grids, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// SIGHUP's path: the reloaded config's live keys apply, and one event names
+// the changed keys that need a restart.
+TEST(DaemonTest, ReloadAppliesLiveKeysAndNamesTheOthers) {
+  rw::server::DaemonConfig config = rw::server::DefaultDaemonConfig();
+  config.base_dir = kConfigDir;
+  config.domain = kDomain + 2;
+  config.clock = rw::server::ClockMode::kDriven;
+  config.hazard_grid = false;
+  config.threads = 1;
+  auto daemon = rw::server::Daemon::Create(config);
+  ASSERT_TRUE(daemon.ok()) << daemon.message();
+  std::string error;
+  dds::DomainParticipant* p = rw::server::CreateParticipantFromProfile(
+      kConfigDir + "/dds/loopback.xml", rw::server::kLoopbackParticipantProfile, kDomain + 2,
+      &error);
+  ASSERT_NE(p, nullptr) << error;
+  auto* sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  auto et = rw::server::CreateIcdTopic(p, IcdTopic::kEvent);
+  auto* er = sub->create_datareader(*et, rw::server::IcdReaderQos(IcdTopic::kEvent,
+                                                                  IcdRole::kStation));
+  rw::server::DaemonSignals signals;
+  int loads = 0;
+  auto loader = [&]() -> rw::core::Result<rw::server::DaemonConfig> {
+    ++loads;
+    rw::server::DaemonConfig next = config;
+    next.status_hz = 4.0;                       // Live.
+    next.hazard_thresholds_n = {10, 20, 30};    // Live.
+    next.max_objects = 5;                       // Needs a restart.
+    return next;
+  };
+  std::thread loop([&] { EXPECT_TRUE((*daemon)->Run(&signals, loader).ok()); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  signals.reload.fetch_add(1);
+  std::string detail;
+  const auto start = std::chrono::steady_clock::now();
+  while (detail.empty() && std::chrono::steady_clock::now() - start < std::chrono::seconds(10)) {
+    rotorwash::ServerEvent e;
+    dds::SampleInfo info;
+    while (er->take_next_sample(&e, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && std::string(e.message().c_str()).find("SIGHUP") != std::string::npos) {
+        detail = e.detail().c_str();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  signals.stop = 1;
+  loop.join();
+  p->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+  EXPECT_EQ(loads, 1);
+  EXPECT_NE(detail.find("hazard thresholds"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("limits.max_objects"), std::string::npos) << detail;
+  EXPECT_EQ(detail.find("output.status_hz"), std::string::npos) << detail;
 }
 
 }  // namespace
