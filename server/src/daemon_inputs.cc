@@ -106,7 +106,10 @@ void Daemon::Impl::TakeInputs(double now_s) {
     physics::PersonInput in;
     while (io_->TakeNext(IcdTopic::kPersonnelState, &s, &meta)) {
       if (!meta.valid) {
-        if (meta.disposed && people_.erase(meta.key) != 0) publisher_->DisposePerson(meta.key);
+        // A person whose station is gone is no longer tracked either.
+        if ((meta.disposed || meta.no_writers) && people_.erase(meta.key) != 0) {
+          publisher_->DisposePerson(meta.key);
+        }
         continue;
       }
       core::Status st = ConvertPersonnelState(*model_, s, &in);
@@ -127,7 +130,10 @@ void Daemon::Impl::TakeInputs(double now_s) {
     physics::FlowQueryInput in;
     while (io_->TakeNext(IcdTopic::kFlowQuery, &s, &meta)) {
       if (!meta.valid) {
-        if (meta.disposed && queries_.erase(meta.key) != 0) publisher_->DisposeQuery(meta.key);
+        // A standing query whose station is gone costs every frame for nobody.
+        if ((meta.disposed || meta.no_writers) && queries_.erase(meta.key) != 0) {
+          publisher_->DisposeQuery(meta.key);
+        }
         continue;
       }
       core::Status st = ConvertFlowQuery(*model_, s, &in);

@@ -128,6 +128,8 @@ bool DdsIo::TakeRaw(IcdTopic topic, void* sample, SampleMeta* meta,
   meta->valid = info.valid_data;
   meta->disposed = !info.valid_data &&
                    info.instance_state == dds::NOT_ALIVE_DISPOSED_INSTANCE_STATE;
+  meta->no_writers = !info.valid_data &&
+                     info.instance_state == dds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE;
   if (info.valid_data) {
     meta->key = key_of(sample);
     auto& known = keys_[i];
@@ -140,7 +142,7 @@ bool DdsIo::TakeRaw(IcdTopic topic, void* sample, SampleMeta* meta,
   } else {
     auto it = keys_[i].find(info.instance_handle);
     meta->key = it != keys_[i].end() ? it->second : std::string();
-    if (meta->disposed && it != keys_[i].end()) keys_[i].erase(it);
+    if ((meta->disposed || meta->no_writers) && it != keys_[i].end()) keys_[i].erase(it);
   }
   return true;
 }

@@ -61,6 +61,7 @@ struct DdsNotice {
 struct SampleMeta {
   bool valid = false;     // The sample carries data.
   bool disposed = false;  // The instance was disposed (valid == false).
+  bool no_writers = false;  // Its last writer is gone (valid == false).
   std::string key;        // Key of a disposed instance (known if it was seen with data).
 };
 
