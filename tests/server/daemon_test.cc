@@ -244,8 +244,9 @@ TEST(DaemonTest, RealtimeHoverRunsAtTheBladePassageRate) {
   dds::DomainParticipantFactory::get_instance()->delete_participant(p);
   std::printf("realtime: frame %llu, %.2f Hz, fraction %.3f (p99 %.3f), overruns %llu, "
               "wake elements %u, eval points %u, grids %d\n",
-              last.frame(), last.frame_rate_hz(), last.realtime_fraction(),
-              last.realtime_fraction_p99(), last.overruns(), last.wake_elements(),
+              static_cast<unsigned long long>(last.frame()), last.frame_rate_hz(),
+              last.realtime_fraction(), last.realtime_fraction_p99(),
+              static_cast<unsigned long long>(last.overruns()), last.wake_elements(),
               last.eval_points(), grids);
   EXPECT_NEAR(last.frame_rate_hz(), 17.2, 0.2);  // 4 blades x 27 rad/s / 2 pi.
   EXPECT_EQ(last.aircraft_count(), 1u);
