@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace rw::core {
 namespace {
 
-bool Fail(std::string* error, const std::string& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
-
-bool CheckNonNegative(double v, const char* name, std::string* error) {
+Status CheckNonNegative(double v, const char* name) {
   if (!std::isfinite(v) || v < 0.0) {
-    return Fail(error, std::string(name) + " must be a finite number >= 0 (got " +
-                           std::to_string(v) + ")");
+    return Status::Error(std::string(name) + " must be a finite number >= 0 (got " +
+                         std::to_string(v) + ")");
   }
-  return true;
+  return Status::Ok();
 }
 
 // Index i of the grid interval [x_i, x_i+1] that holds x, and the fraction t.
@@ -37,28 +33,29 @@ void Bracket(const std::vector<double>& grid, double x, int* i, double* t) {
 
 }  // namespace
 
-bool ValidateNewtonianBlend(const NewtonianBlendModel& m, std::string* error) {
-  if (!CheckNonNegative(m.k1, "k1", error)) return false;
-  if (!CheckNonNegative(m.k2, "k2", error)) return false;
-  if (!CheckNonNegative(m.cd0, "cd0", error)) return false;
-  if (!CheckNonNegative(m.slender_lift_slope, "slender_lift_slope", error)) return false;
+Status ValidateNewtonianBlend(const NewtonianBlendModel& m) {
+  if (Status s = CheckNonNegative(m.k1, "k1"); !s.ok()) return s;
+  if (Status s = CheckNonNegative(m.k2, "k2"); !s.ok()) return s;
+  if (Status s = CheckNonNegative(m.cd0, "cd0"); !s.ok()) return s;
+  if (Status s = CheckNonNegative(m.slender_lift_slope, "slender_lift_slope"); !s.ok()) return s;
   if (!std::isfinite(m.blend_start_rad) || !std::isfinite(m.blend_end_rad) ||
       m.blend_start_rad < 0.0 || m.blend_end_rad > std::numbers::pi / 2 + 1e-12 ||
       m.blend_start_rad >= m.blend_end_rad) {
-    return Fail(error, "blend_start_rad / blend_end_rad must satisfy 0 <= start < end <= pi/2");
+    return Status::Error("blend_start_rad / blend_end_rad must satisfy 0 <= start < end <= pi/2");
   }
-  auto suction = [&](double v, const char* name) {
-    if (std::isfinite(v) && v <= 0.0 && v >= -3.0) return true;
-    return Fail(error, std::string(name) + " must be a pressure coefficient in [-3, 0] (got " +
-                           std::to_string(v) + ")");
+  auto suction = [](double v, const char* name) {
+    if (std::isfinite(v) && v <= 0.0 && v >= -3.0) return Status::Ok();
+    return Status::Error(std::string(name) + " must be a pressure coefficient in [-3, 0] (got " +
+                         std::to_string(v) + ")");
   };
-  if (!suction(m.cp_separated, "cp_separated") || !suction(m.cp_base, "cp_base")) return false;
+  if (Status s = suction(m.cp_separated, "cp_separated"); !s.ok()) return s;
+  if (Status s = suction(m.cp_base, "cp_base"); !s.ok()) return s;
   if (!std::isfinite(m.suction_fade_rad) || m.suction_fade_rad <= 0.0 ||
       m.suction_fade_rad > std::numbers::pi / 2 + 1e-12) {
-    return Fail(error, "suction_fade_rad must be in (0, pi/2] (got " +
-                           std::to_string(m.suction_fade_rad) + ")");
+    return Status::Error("suction_fade_rad must be in (0, pi/2] (got " +
+                         std::to_string(m.suction_fade_rad) + ")");
   }
-  return true;
+  return Status::Ok();
 }
 
 double NewtonianBlendWeight(const NewtonianBlendModel& m, double iota) {
@@ -119,44 +116,44 @@ AeroCoefficients CrossFlowCylinderCoefficients(const NewtonianBlendModel& m, dou
   return out;
 }
 
-bool ValidateAeroTable(const AeroTable& t, std::string* error) {
+Status ValidateAeroTable(const AeroTable& t) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kAngleTol = 1e-6;  // Grid ends may come from degrees in text.
   const size_t na = t.alpha_rad.size();
   const size_t nb = t.beta_rad.size();
-  if (na < 2) return Fail(error, "aero table needs at least 2 alpha values");
-  if (nb < 1) return Fail(error, "aero table needs at least 1 beta value");
+  if (na < 2) return Status::Error("aero table needs at least 2 alpha values");
+  if (nb < 1) return Status::Error("aero table needs at least 1 beta value");
   for (size_t i = 0; i < na; ++i) {
-    if (!std::isfinite(t.alpha_rad[i])) return Fail(error, "aero table alpha is not finite");
+    if (!std::isfinite(t.alpha_rad[i])) return Status::Error("aero table alpha is not finite");
     if (i > 0 && !(t.alpha_rad[i] > t.alpha_rad[i - 1])) {
-      return Fail(error, "aero table alpha values must be strictly increasing");
+      return Status::Error("aero table alpha values must be strictly increasing");
     }
   }
   if (std::abs(t.alpha_rad.front() + kPi) > kAngleTol ||
       std::abs(t.alpha_rad.back() - kPi) > kAngleTol) {
-    return Fail(error, "aero table alpha must cover -180 .. 180 deg");
+    return Status::Error("aero table alpha must cover -180 .. 180 deg");
   }
   for (size_t j = 0; j < nb; ++j) {
-    if (!std::isfinite(t.beta_rad[j])) return Fail(error, "aero table beta is not finite");
+    if (!std::isfinite(t.beta_rad[j])) return Status::Error("aero table beta is not finite");
     if (j > 0 && !(t.beta_rad[j] > t.beta_rad[j - 1])) {
-      return Fail(error, "aero table beta values must be strictly increasing");
+      return Status::Error("aero table beta values must be strictly increasing");
     }
   }
   if (nb > 1 && (std::abs(t.beta_rad.front() + kPi / 2) > kAngleTol ||
                  std::abs(t.beta_rad.back() - kPi / 2) > kAngleTol)) {
-    return Fail(error, "aero table beta must cover -90 .. 90 deg (or be a single value)");
+    return Status::Error("aero table beta must cover -90 .. 90 deg (or be a single value)");
   }
   const size_t n = na * nb;
   if (t.cl.size() != n || t.cd.size() != n || t.cm.size() != n) {
-    return Fail(error, "aero table needs one cl, cd and cm per (alpha, beta) grid node");
+    return Status::Error("aero table needs one cl, cd and cm per (alpha, beta) grid node");
   }
   for (size_t k = 0; k < n; ++k) {
     if (!std::isfinite(t.cl[k]) || !std::isfinite(t.cd[k]) || !std::isfinite(t.cm[k])) {
-      return Fail(error, "aero table coefficients must be finite");
+      return Status::Error("aero table coefficients must be finite");
     }
-    if (t.cd[k] < 0.0) return Fail(error, "aero table cd must be >= 0");
+    if (t.cd[k] < 0.0) return Status::Error("aero table cd must be >= 0");
   }
-  return true;
+  return Status::Ok();
 }
 
 AeroCoefficients InterpolateAeroTable(const AeroTable& t, double alpha, double beta) {

@@ -52,7 +52,7 @@ enum class Kind { kSegments, kParticles };
 // The tree machinery of both evaluators (see the top of this file).
 class Engine {
  public:
-  // REQUIRES: ValidateMultipoleOptions(options) is empty.
+  // REQUIRES: ValidateMultipoleOptions(options).ok().
   Engine(const MultipoleOptions& options, Kind kind);
 
   const MultipoleOptions& options() const { return options_; }
@@ -179,15 +179,11 @@ class Engine {
   Lists m2l_, p2p_;
 };
 
-// Returns a new evaluator E for options, or nullptr with *error set (if
-// error is not null) if they are invalid.
+// Returns a new evaluator E for options, or the error of
+// ValidateMultipoleOptions if they are invalid.
 template <class E>
-std::unique_ptr<E> CreateEvaluator(const MultipoleOptions& options, std::string* error) {
-  const std::string msg = ValidateMultipoleOptions(options);
-  if (!msg.empty()) {
-    if (error != nullptr) *error = msg;
-    return nullptr;
-  }
+Result<std::unique_ptr<E>> CreateEvaluator(const MultipoleOptions& options) {
+  if (Status s = ValidateMultipoleOptions(options); !s.ok()) return s;
   return std::make_unique<E>(options);
 }
 

@@ -11,7 +11,7 @@
 
 namespace rw::core {
 
-std::string ValidateMultipoleOptions(const MultipoleOptions& o) {
+Status ValidateMultipoleOptions(const MultipoleOptions& o) {
   std::ostringstream err;
   if (!(o.relative_error >= 1e-8 && o.relative_error <= 1e-1)) {
     err << "multipole relative_error " << o.relative_error << " is outside [1e-8, 1e-1]";
@@ -29,17 +29,18 @@ std::string ValidateMultipoleOptions(const MultipoleOptions& o) {
   } else if (!o.parallel_for) {
     err << "multipole parallel_for is empty";
   }
-  return err.str();
+  if (err.tellp() == 0) return Status::Ok();
+  return Status::Error(err.str());
 }
 
-std::unique_ptr<MultipoleEvaluator> MultipoleEvaluator::Create(const MultipoleOptions& options,
-                                                               std::string* error) {
-  return fmm::CreateEvaluator<MultipoleEvaluator>(options, error);
+Result<std::unique_ptr<MultipoleEvaluator>> MultipoleEvaluator::Create(
+    const MultipoleOptions& options) {
+  return fmm::CreateEvaluator<MultipoleEvaluator>(options);
 }
 
 MultipoleEvaluator::MultipoleEvaluator(const MultipoleOptions& options)
     : engine_(std::make_unique<fmm::Engine>(options, fmm::Kind::kSegments)) {
-  assert(ValidateMultipoleOptions(options).empty());
+  assert(ValidateMultipoleOptions(options).ok());
 }
 
 MultipoleEvaluator::~MultipoleEvaluator() = default;

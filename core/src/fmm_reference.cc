@@ -9,14 +9,14 @@
 
 namespace rw::core {
 
-std::unique_ptr<ParticleMultipoleEvaluator> ParticleMultipoleEvaluator::Create(
-    const MultipoleOptions& options, std::string* error) {
-  return fmm::CreateEvaluator<ParticleMultipoleEvaluator>(options, error);
+Result<std::unique_ptr<ParticleMultipoleEvaluator>> ParticleMultipoleEvaluator::Create(
+    const MultipoleOptions& options) {
+  return fmm::CreateEvaluator<ParticleMultipoleEvaluator>(options);
 }
 
 ParticleMultipoleEvaluator::ParticleMultipoleEvaluator(const MultipoleOptions& options)
     : engine_(std::make_unique<fmm::Engine>(options, fmm::Kind::kParticles)) {
-  assert(ValidateMultipoleOptions(options).empty());
+  assert(ValidateMultipoleOptions(options).ok());
 }
 
 ParticleMultipoleEvaluator::~ParticleMultipoleEvaluator() = default;

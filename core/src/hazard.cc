@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <utility>
+
+#include "hazard_cell.h"
 
 namespace rw::core {
 namespace {
@@ -18,10 +21,6 @@ std::string Num(double v) {
 }
 
 bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
-
-void SetError(std::string* error, std::string message) {
-  if (error != nullptr) *error = std::move(message);
-}
 
 // Integral of the width profile over [z0, z1] (m^2), z in m above the feet.
 double WidthIntegral(const PersonModel& p, double z0, double z1) {
@@ -52,95 +51,114 @@ double PersonModel::MeanWidth(double z0_m, double z1_m) const {
   return WidthIntegral(*this, z0_m, z1_m) / (z1_m - z0_m);
 }
 
-std::string ValidatePersonModel(const PersonModel& p) {
-  if (!PositiveFinite(p.height_m)) return "person.height_m must be positive and finite, got " + Num(p.height_m);
-  if (!PositiveFinite(p.mass_kg)) return "person.mass_kg must be positive and finite, got " + Num(p.mass_kg);
+Status ValidatePersonModel(const PersonModel& p) {
+  if (!PositiveFinite(p.height_m)) {
+    return Status::Error("person.height_m must be positive and finite, got " + Num(p.height_m));
+  }
+  if (!PositiveFinite(p.mass_kg)) {
+    return Status::Error("person.mass_kg must be positive and finite, got " + Num(p.mass_kg));
+  }
   if (!PositiveFinite(p.drag_coefficient)) {
-    return "person.drag_coefficient must be positive and finite, got " + Num(p.drag_coefficient);
+    return Status::Error("person.drag_coefficient must be positive and finite, got " +
+                         Num(p.drag_coefficient));
   }
   if (!PositiveFinite(p.stance_half_width_m)) {
-    return "person.stance_half_width_m must be positive and finite, got " + Num(p.stance_half_width_m);
+    return Status::Error("person.stance_half_width_m must be positive and finite, got " +
+                         Num(p.stance_half_width_m));
   }
   if (p.station_count < 1 || p.station_count > kMaxPersonStations) {
-    return "person.stations must be between 1 and " + std::to_string(kMaxPersonStations) + ", got " +
-           std::to_string(p.station_count);
+    return Status::Error("person.stations must be between 1 and " + std::to_string(kMaxPersonStations) +
+                         ", got " + std::to_string(p.station_count));
   }
-  if (p.width_profile.empty()) return "person.width_profile must have at least one band";
+  if (p.width_profile.empty()) return Status::Error("person.width_profile must have at least one band");
   double below = 0.0;
   for (size_t i = 0; i < p.width_profile.size(); ++i) {
     const WidthBand& band = p.width_profile[i];
     const std::string name = "person.width_profile[" + std::to_string(i) + "]";
     if (!std::isfinite(band.top_m) || !(band.top_m > below)) {
-      return name + ".top_m must be finite and above " + Num(below) + " m (the band below), got " + Num(band.top_m);
+      return Status::Error(name + ".top_m must be finite and above " + Num(below) +
+                           " m (the band below), got " + Num(band.top_m));
     }
-    if (!PositiveFinite(band.width_m)) return name + ".width_m must be positive and finite, got " + Num(band.width_m);
+    if (!PositiveFinite(band.width_m)) {
+      return Status::Error(name + ".width_m must be positive and finite, got " + Num(band.width_m));
+    }
     below = band.top_m;
   }
   // The profile must describe exactly the person's height: a gap or an overhang
   // would silently change the frontal area.
   if (std::abs(below - p.height_m) > 1e-9) {
-    return "person.width_profile: the last band's top_m (" + Num(below) + " m) must equal person.height_m (" +
-           Num(p.height_m) + " m)";
+    return Status::Error("person.width_profile: the last band's top_m (" + Num(below) +
+                         " m) must equal person.height_m (" + Num(p.height_m) + " m)");
   }
-  return "";
+  return Status::Ok();
 }
 
-std::string ValidateHazardThresholds(const HazardThresholds& t) {
+Status ValidateHazardThresholds(const HazardThresholds& t) {
   for (int i = 0; i < 3; ++i) {
     if (!PositiveFinite(t.force_n[i])) {
-      return "hazard thresholds_n[" + std::to_string(i) + "] must be positive and finite, got " + Num(t.force_n[i]);
+      return Status::Error("hazard thresholds_n[" + std::to_string(i) +
+                           "] must be positive and finite, got " + Num(t.force_n[i]));
     }
     if (i > 0 && !(t.force_n[i] > t.force_n[i - 1])) {
-      return "hazard thresholds_n must be strictly increasing, got " + Num(t.force_n[i - 1]) + " then " +
-             Num(t.force_n[i]);
+      return Status::Error("hazard thresholds_n must be strictly increasing, got " + Num(t.force_n[i - 1]) +
+                           " then " + Num(t.force_n[i]));
     }
   }
-  return "";
+  return Status::Ok();
 }
 
 namespace {
 
-// Returns the whole number of cells extent / cell, or an error message.
-std::string CellCount(double extent, double cell, const char* name, long long* n) {
-  if (!PositiveFinite(extent)) return std::string("hazard grid ") + name + " must be positive and finite, got " + Num(extent);
+// Writes the whole number of cells extent / cell to *n, or returns an error.
+Status CellCount(double extent, double cell, const char* name, long long* n) {
+  if (!PositiveFinite(extent)) {
+    return Status::Error(std::string("hazard grid ") + name + " must be positive and finite, got " +
+                         Num(extent));
+  }
   const double ratio = extent / cell;
   // Checked before rounding and the integer cast (a huge ratio would overflow
   // it): more cells along one side than the whole grid may have.
   if (!(ratio <= static_cast<double>(kMaxHazardGridCells))) {
-    return std::string("hazard grid ") + name + " (" + Num(extent) + " m) in cells of " + Num(cell) +
-           " m is " + Num(ratio) + " cells, more than the limit of " + std::to_string(kMaxHazardGridCells);
+    return Status::Error(std::string("hazard grid ") + name + " (" + Num(extent) + " m) in cells of " +
+                         Num(cell) + " m is " + Num(ratio) + " cells, more than the limit of " +
+                         std::to_string(kMaxHazardGridCells));
   }
   const double whole = std::round(ratio);
   // Relative round-off of a config value divided by another is ~1e-16; 1e-9
   // accepts any value written with a sane number of digits and rejects real
   // fractions of a cell (no silent rounding of the grid's extent).
   if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * whole) {
-    return std::string("hazard grid ") + name + " (" + Num(extent) + " m) must be a whole number (>= 1) of cells of " +
-           Num(cell) + " m, got " + Num(ratio) + " cells";
+    return Status::Error(std::string("hazard grid ") + name + " (" + Num(extent) +
+                         " m) must be a whole number (>= 1) of cells of " + Num(cell) + " m, got " +
+                         Num(ratio) + " cells");
   }
   *n = static_cast<long long>(whole);
-  return "";
+  return Status::Ok();
 }
 
 }  // namespace
 
-std::string ValidateHazardGridSpec(const HazardGridSpec& s) {
+Status ValidateHazardGridSpec(const HazardGridSpec& s) {
   if (!std::isfinite(s.centre_m.x()) || !std::isfinite(s.centre_m.y())) {
-    return "hazard grid centre must be finite, got (" + Num(s.centre_m.x()) + ", " + Num(s.centre_m.y()) + ")";
+    return Status::Error("hazard grid centre must be finite, got (" + Num(s.centre_m.x()) + ", " +
+                         Num(s.centre_m.y()) + ")");
   }
-  if (!std::isfinite(s.deck_height_m)) return "hazard grid deck_height_m must be finite, got " + Num(s.deck_height_m);
-  if (!PositiveFinite(s.cell_size_m)) return "hazard grid cell_size_m must be positive and finite, got " + Num(s.cell_size_m);
+  if (!std::isfinite(s.deck_height_m)) {
+    return Status::Error("hazard grid deck_height_m must be finite, got " + Num(s.deck_height_m));
+  }
+  if (!PositiveFinite(s.cell_size_m)) {
+    return Status::Error("hazard grid cell_size_m must be positive and finite, got " + Num(s.cell_size_m));
+  }
   long long nx = 0;
   long long ny = 0;
-  std::string e = CellCount(s.extent_x_m, s.cell_size_m, "extent_x_m", &nx);
-  if (!e.empty()) return e;
-  e = CellCount(s.extent_y_m, s.cell_size_m, "extent_y_m", &ny);
-  if (!e.empty()) return e;
+  if (Status e = CellCount(s.extent_x_m, s.cell_size_m, "extent_x_m", &nx); !e.ok()) return e;
+  if (Status e = CellCount(s.extent_y_m, s.cell_size_m, "extent_y_m", &ny); !e.ok()) return e;
   if (nx > kMaxHazardGridCells / ny) {
-    return "hazard grid has " + std::to_string(nx) + " x " + std::to_string(ny) + " cells, more than the limit of " +
-           std::to_string(kMaxHazardGridCells) + " (larger cells or a smaller extent)";
+    return Status::Error("hazard grid has " + std::to_string(nx) + " x " + std::to_string(ny) +
+                         " cells, more than the limit of " + std::to_string(kMaxHazardGridCells) +
+                         " (larger cells or a smaller extent)");
   }
-  return "";
+  return Status::Ok();
 }
 
 int HazardIndex(double force_n, const HazardThresholds& thresholds) {
@@ -157,14 +175,9 @@ double TippingForce(const PersonModel& person, double cp_height_m, double gravit
   return person.mass_kg * gravity_m_s2 * person.stance_half_width_m / cp_height_m;
 }
 
-std::optional<HazardModel> HazardModel::Create(const PersonModel& person, const HazardThresholds& thresholds,
-                                               std::string* error) {
-  std::string e = ValidatePersonModel(person);
-  if (e.empty()) e = ValidateHazardThresholds(thresholds);
-  if (!e.empty()) {
-    SetError(error, std::move(e));
-    return std::nullopt;
-  }
+Result<HazardModel> HazardModel::Create(const PersonModel& person, const HazardThresholds& thresholds) {
+  if (Status e = ValidatePersonModel(person); !e.ok()) return e;
+  if (Status e = ValidateHazardThresholds(thresholds); !e.ok()) return e;
   HazardModel m;
   m.person_ = person;
   m.thresholds_ = thresholds;
@@ -192,22 +205,20 @@ void HazardModel::PersonPoints(const Eigen::Vector3d& feet_m, Eigen::Ref<Eigen::
   points.col(k_count) = feet_m + Eigen::Vector3d(0.0, 0.0, 0.5 * person_.height_m);
 }
 
-bool HazardModel::EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& velocities, double air_density_kg_m3,
-                                 double heading_rad, PersonHazardResult* result, std::string* error) const {
+Status HazardModel::EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                                   double air_density_kg_m3, double heading_rad,
+                                   PersonHazardResult* result) const {
   assert(result != nullptr);
   if (velocities.cols() != person_point_count()) {
-    SetError(error, "person hazard: got " + std::to_string(velocities.cols()) + " velocities, need " +
-                        std::to_string(person_point_count()) + " (K stations and mid height)");
-    return false;
+    return Status::Error("person hazard: got " + std::to_string(velocities.cols()) + " velocities, need " +
+                         std::to_string(person_point_count()) + " (K stations and mid height)");
   }
   if (!PositiveFinite(air_density_kg_m3)) {
-    SetError(error, "person hazard: air density must be positive and finite, got " + Num(air_density_kg_m3) +
-                        " kg/m^3");
-    return false;
+    return Status::Error("person hazard: air density must be positive and finite, got " +
+                         Num(air_density_kg_m3) + " kg/m^3");
   }
   if (!std::isfinite(heading_rad)) {
-    SetError(error, "person hazard: heading_rad must be finite, got " + Num(heading_rad));
-    return false;
+    return Status::Error("person hazard: heading_rad must be finite, got " + Num(heading_rad));
   }
   double force = 0.0;
   double moment = 0.0;
@@ -237,25 +248,21 @@ bool HazardModel::EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& veloc
   result->force_left_n = -s * vec.x() + c * vec.y();
   result->overturning_moment_nm = moment;
   result->centre_of_pressure_m = force > 0.0 ? moment / force : 0.0;
-  return true;
+  return Status::Ok();
 }
 
-std::optional<HazardGridModel> HazardGridModel::Create(const HazardGridSpec& spec, const PersonModel& person,
-                                                       const HazardThresholds& thresholds, std::string* error) {
-  std::string e = ValidateHazardGridSpec(spec);
-  if (!e.empty()) {
-    SetError(error, std::move(e));
-    return std::nullopt;
-  }
-  std::optional<HazardModel> hazard = HazardModel::Create(person, thresholds, error);
-  if (!hazard) return std::nullopt;
+Result<HazardGridModel> HazardGridModel::Create(const HazardGridSpec& spec, const PersonModel& person,
+                                                const HazardThresholds& thresholds) {
+  if (Status e = ValidateHazardGridSpec(spec); !e.ok()) return e;
+  Result<HazardModel> hazard = HazardModel::Create(person, thresholds);
+  if (!hazard.ok()) return hazard.status();
   const long long points = static_cast<long long>(std::llround(spec.extent_x_m / spec.cell_size_m)) *
                            std::llround(spec.extent_y_m / spec.cell_size_m) * person.station_count;
   if (points > std::numeric_limits<int>::max()) {
-    SetError(error, "hazard grid has " + std::to_string(points) + " field points, more than an int can count");
-    return std::nullopt;
+    return Status::Error("hazard grid has " + std::to_string(points) +
+                         " field points, more than an int can count");
   }
-  HazardGridModel m(std::move(*hazard));
+  HazardGridModel m(std::move(hazard).value());
   m.spec_ = spec;
   m.nx_ = static_cast<int>(std::llround(spec.extent_x_m / spec.cell_size_m));
   m.ny_ = static_cast<int>(std::llround(spec.extent_y_m / spec.cell_size_m));
@@ -293,63 +300,45 @@ HazardGridState::HazardGridState(const HazardGridModel& model)
   cells_per_index[0] = model.cell_count();
 }
 
-bool EvaluateHazardGrid(const HazardGridModel& model,
-                        const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-                        double air_density_kg_m3, HazardGridState* state, std::string* error) {
+Status EvaluateHazardGrid(const HazardGridModel& model,
+                          const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                          double air_density_kg_m3, HazardGridState* state) {
   assert(state != nullptr);
   if (velocities.cols() != model.point_count()) {
-    SetError(error, "hazard grid: got " + std::to_string(velocities.cols()) + " velocities, need " +
-                        std::to_string(model.point_count()) + " (one per field point)");
-    return false;
+    return Status::Error("hazard grid: got " + std::to_string(velocities.cols()) + " velocities, need " +
+                         std::to_string(model.point_count()) + " (one per field point)");
   }
   if (!PositiveFinite(air_density_kg_m3)) {
-    SetError(error, "hazard grid: air density must be positive and finite, got " + Num(air_density_kg_m3) +
-                        " kg/m^3");
-    return false;
+    return Status::Error("hazard grid: air density must be positive and finite, got " +
+                         Num(air_density_kg_m3) + " kg/m^3");
   }
   const int cells = model.cell_count();
   if (static_cast<int>(state->force_n.size()) != cells || static_cast<int>(state->index.size()) != cells) {
-    SetError(error, "hazard grid: the state has " + std::to_string(state->force_n.size()) + " cells, the model " +
-                        std::to_string(cells) + " (state made for another grid)");
-    return false;
+    return Status::Error("hazard grid: the state has " + std::to_string(state->force_n.size()) +
+                         " cells, the model " + std::to_string(cells) + " (state made for another grid)");
   }
   const HazardModel& hazard = model.hazard();
   const HazardThresholds& thresholds = hazard.thresholds();
   const int k_count = hazard.station_count();
   const double* weight = hazard.station_weights().data();
-  // A force that is NaN, infinite or beyond float range cannot be published as
-  // a number: it is numerical trouble upstream, reported through the counter.
-  constexpr double kFloatMax = std::numeric_limits<float>::max();
   state->cells_per_index = {0, 0, 0, 0};
   state->max_force_n = 0.0;
   state->max_force_cell = -1;
   state->nonfinite_cells = 0;
   for (int c = 0; c < cells; ++c) {
-    const int j0 = k_count * c;
-    double q = 0.0;
-    for (int k = 0; k < k_count; ++k) {
-      const double ux = velocities(0, j0 + k);
-      const double uy = velocities(1, j0 + k);
-      q += weight[k] * (ux * ux + uy * uy);
-    }
-    const double f = air_density_kg_m3 * q;
-    int index;
-    if (!(f <= kFloatMax)) {
-      state->force_n[c] = std::numeric_limits<float>::quiet_NaN();
-      index = 3;
+    // The summary from the double forces, which only the whole grid has
+    // (EvaluateHazardGridCells takes it from the floats).
+    const double f = internal::EvaluateHazardCell(velocities, static_cast<Eigen::Index>(k_count) * c, k_count,
+                                                  weight, air_density_kg_m3, thresholds, c, state);
+    if (!(f <= internal::kMaxCellForceN)) {
       ++state->nonfinite_cells;
-    } else {
-      state->force_n[c] = static_cast<float>(f);
-      index = HazardIndex(f, thresholds);
-      if (f > state->max_force_n) {
-        state->max_force_n = f;
-        state->max_force_cell = c;
-      }
+    } else if (f > state->max_force_n) {
+      state->max_force_n = f;
+      state->max_force_cell = c;
     }
-    state->index[c] = static_cast<std::uint8_t>(index);
-    ++state->cells_per_index[index];
+    ++state->cells_per_index[state->index[c]];
   }
-  return true;
+  return Status::Ok();
 }
 
 }  // namespace rw::core

@@ -4,22 +4,18 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 
+#include "hazard_cell.h"
 #include "rw/core/hazard.h"
 
 namespace rw::core {
 
-bool EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int count,
-                             const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-                             double air_density_kg_m3, HazardGridState* state,
-                             std::string* error) {
+Status EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int count,
+                               const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                               double air_density_kg_m3, HazardGridState* state) {
   assert(state != nullptr);
-  auto fail = [error](std::string message) {
-    if (error != nullptr) *error = "hazard grid: " + std::move(message);
-    return false;
-  };
+  auto fail = [](const std::string& message) { return Status::Error("hazard grid: " + message); };
   const int cells = model.cell_count();
   const int k_count = model.hazard().station_count();
   if (first_cell < 0 || count < 0 || first_cell > cells - count) {
@@ -44,26 +40,9 @@ bool EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int c
   }
   const HazardThresholds& thresholds = model.hazard().thresholds();
   const double* weight = model.hazard().station_weights().data();
-  // The same summation as EvaluateHazardGrid, so a slice and a whole-grid
-  // refresh of the same flow give the same bits.
-  constexpr double kFloatMax = std::numeric_limits<float>::max();
   for (int i = 0; i < count; ++i) {
-    const int c = first_cell + i;
-    const int j0 = k_count * i;
-    double q = 0.0;
-    for (int k = 0; k < k_count; ++k) {
-      const double ux = velocities(0, j0 + k);
-      const double uy = velocities(1, j0 + k);
-      q += weight[k] * (ux * ux + uy * uy);
-    }
-    const double f = air_density_kg_m3 * q;
-    if (!(f <= kFloatMax)) {
-      state->force_n[c] = std::numeric_limits<float>::quiet_NaN();
-      state->index[c] = 3;
-    } else {
-      state->force_n[c] = static_cast<float>(f);
-      state->index[c] = static_cast<std::uint8_t>(HazardIndex(f, thresholds));
-    }
+    internal::EvaluateHazardCell(velocities, static_cast<Eigen::Index>(k_count) * i, k_count, weight,
+                                 air_density_kg_m3, thresholds, first_cell + i, state);
   }
   // The summary over the whole grid. The float force is what a station sees;
   // max_force_n is taken from it (the slice's doubles are gone for the other
@@ -83,7 +62,7 @@ bool EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int c
     }
     ++state->cells_per_index[state->index[c]];
   }
-  return true;
+  return Status::Ok();
 }
 
 }  // namespace rw::core

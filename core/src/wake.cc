@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include "rw/core/biot_savart.h"
 #include "wake_internal.h"
@@ -50,12 +52,9 @@ double BoundCirculation(double thrust_n, double rho_kg_m3, int blade_count,
   return 2.0 * thrust_n / (rho_kg_m3 * blade_count * omega_rad_s * radius_m * radius_m);
 }
 
-std::unique_ptr<WakeModel> WakeModel::Create(std::vector<AircraftType> aircraft,
-                                             const WakeParams& params, std::string* error) {
-  auto fail = [&](const std::string& msg) -> std::unique_ptr<WakeModel> {
-    if (error) *error = msg;
-    return nullptr;
-  };
+Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> aircraft,
+                                                     const WakeParams& params) {
+  auto fail = [](std::string msg) { return Status::Error(std::move(msg)); };
   if (aircraft.empty()) return fail("wake model: no aircraft");
   if (!(params.azimuth_step_rad > 0.0 && params.azimuth_step_rad <= kPi / 4.0))
     return fail("wake model: azimuth_step_rad must be in (0, pi/4]");

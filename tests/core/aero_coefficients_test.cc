@@ -17,27 +17,30 @@ constexpr double kRoundOff = 1e-12;
 
 TEST(NewtonianBlend, DefaultsAreValidAndIdealNewtonian) {
   NewtonianBlendModel m;
-  std::string err;
-  EXPECT_TRUE(ValidateNewtonianBlend(m, &err)) << err;
+  const Status status = ValidateNewtonianBlend(m);
+  EXPECT_TRUE(status.ok()) << status.message();
   // PHYSICS.md: ideal Newtonian flow, normal force coefficient 2 sin^2 a.
   EXPECT_EQ(m.k1, 2.0);
   EXPECT_EQ(m.k2, 2.0);
 }
 
 TEST(NewtonianBlend, RejectsBadParametersNamingTheField) {
-  std::string err;
+  Status status = Status::Ok();
   NewtonianBlendModel m;
   m.k2 = -1.0;
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("k2"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("k2"), std::string::npos) << status.message();
   m = NewtonianBlendModel{};
   m.cd0 = std::nan("");
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("cd0"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("cd0"), std::string::npos) << status.message();
   m = NewtonianBlendModel{};
   m.blend_start_rad = m.blend_end_rad;
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("blend"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("blend"), std::string::npos) << status.message();
 }
 
 TEST(NewtonianBlend, PureNewtonianAboveTheBlend) {
@@ -193,8 +196,8 @@ AeroTable SmallTable() {
 
 TEST(AeroTable, InterpolatesBilinearly) {
   const AeroTable t = SmallTable();
-  std::string err;
-  ASSERT_TRUE(ValidateAeroTable(t, &err)) << err;
+  const Status status = ValidateAeroTable(t);
+  ASSERT_TRUE(status.ok()) << status.message();
   // Exact at the nodes.
   EXPECT_NEAR(InterpolateAeroTable(t, 0.0, 0.0).cl, 1.0 + 10.0, kRoundOff);
   EXPECT_NEAR(InterpolateAeroTable(t, kPi, kPi / 2).cl, 2.0 + 20.0, kRoundOff);
@@ -220,34 +223,40 @@ TEST(AeroTable, SingleBetaColumn) {
   t.cl = {0.0, 0.0};
   t.cd = {1.0, 3.0};
   t.cm = {0.0, 0.0};
-  std::string err;
-  ASSERT_TRUE(ValidateAeroTable(t, &err)) << err;
+  const Status status = ValidateAeroTable(t);
+  ASSERT_TRUE(status.ok()) << status.message();
   EXPECT_NEAR(InterpolateAeroTable(t, 0.0, 1.0).cd, 2.0, kRoundOff);
 }
 
 TEST(AeroTable, RejectsIncompleteTables) {
-  std::string err;
+  Status status = Status::Ok();
   AeroTable t = SmallTable();
   t.alpha_rad = {-kPi, 0.0, 3.0};
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
-  EXPECT_NE(err.find("alpha"), std::string::npos) << err;
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("alpha"), std::string::npos) << status.message();
   t = SmallTable();
   t.beta_rad = {-1.0, 0.0, 1.0};
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
-  EXPECT_NE(err.find("beta"), std::string::npos) << err;
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("beta"), std::string::npos) << status.message();
   t = SmallTable();
   t.cd.pop_back();
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
   t = SmallTable();
   t.cd[3] = -0.1;
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
   t = SmallTable();
   t.cm[2] = std::nan("");
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
   t = SmallTable();
   std::swap(t.alpha_rad[0], t.alpha_rad[1]);
-  EXPECT_FALSE(ValidateAeroTable(t, &err));
-  EXPECT_NE(err.find("increasing"), std::string::npos) << err;
+  status = ValidateAeroTable(t);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("increasing"), std::string::npos) << status.message();
 }
 
 }  // namespace
@@ -258,8 +267,8 @@ namespace {
 
 TEST(SeparatedFlow, SuctionOnGrazingAndLeewardFacesOnly) {
   const NewtonianBlendModel m;
-  std::string err;
-  ASSERT_TRUE(ValidateNewtonianBlend(m, &err)) << err;
+  const Status status = ValidateNewtonianBlend(m);
+  ASSERT_TRUE(status.ok()) << status.message();
   // Grazing: the full separated-flow coefficient.
   EXPECT_EQ(SeparatedPressureCoefficient(m, 0.0), m.cp_separated);
   // Base (leeward, -90 deg): cp_base; in between the cos^2 / sin^2 mix.
@@ -295,19 +304,22 @@ TEST(SeparatedFlow, SharpEdgedFaceAddsTheSuctionOnTheNormal) {
 }
 
 TEST(SeparatedFlow, RejectsPositiveOrNonFiniteSuction) {
-  std::string err;
+  Status status = Status::Ok();
   NewtonianBlendModel m;
   m.cp_separated = 0.2;
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("cp_separated"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("cp_separated"), std::string::npos) << status.message();
   m = NewtonianBlendModel{};
   m.cp_base = std::nan("");
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("cp_base"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("cp_base"), std::string::npos) << status.message();
   m = NewtonianBlendModel{};
   m.suction_fade_rad = 0.0;
-  EXPECT_FALSE(ValidateNewtonianBlend(m, &err));
-  EXPECT_NE(err.find("suction_fade_rad"), std::string::npos) << err;
+  status = ValidateNewtonianBlend(m);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("suction_fade_rad"), std::string::npos) << status.message();
 }
 
 }  // namespace

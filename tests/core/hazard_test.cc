@@ -49,17 +49,15 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 HazardGridModel MakeGrid(const HazardGridSpec& spec = {}, const PersonModel& person = {},
                          const HazardThresholds& thresholds = {}) {
-  std::string error;
-  std::optional<HazardGridModel> m = HazardGridModel::Create(spec, person, thresholds, &error);
-  EXPECT_TRUE(m.has_value()) << error;
-  return std::move(*m);
+  Result<HazardGridModel> m = HazardGridModel::Create(spec, person, thresholds);
+  EXPECT_TRUE(m.ok()) << m.message();
+  return std::move(m).value();
 }
 
 HazardModel MakeHazard(const PersonModel& person = {}, const HazardThresholds& thresholds = {}) {
-  std::string error;
-  std::optional<HazardModel> m = HazardModel::Create(person, thresholds, &error);
-  EXPECT_TRUE(m.has_value()) << error;
-  return std::move(*m);
+  Result<HazardModel> m = HazardModel::Create(person, thresholds);
+  EXPECT_TRUE(m.ok()) << m.message();
+  return std::move(m).value();
 }
 
 // The person's force in a uniform wind u (m/s, site frame).
@@ -68,8 +66,8 @@ PersonHazardResult PersonInUniformWind(const HazardModel& hazard, const Eigen::V
   Eigen::Matrix3Xd vel(3, hazard.person_point_count());
   vel.colwise() = u;
   PersonHazardResult r;
-  std::string error;
-  EXPECT_TRUE(hazard.EvaluatePerson(vel, kRho, heading_rad, &r, &error)) << error;
+  const Status status = hazard.EvaluatePerson(vel, kRho, heading_rad, &r);
+  EXPECT_TRUE(status.ok()) << status.message();
   return r;
 }
 
@@ -114,8 +112,8 @@ Eigen::Matrix3Xd FlowAt(const Eigen::Matrix3Xd& points, const Flow& flow) {
 
 HazardGridState EvaluateGrid(const HazardGridModel& model, const Eigen::Matrix3Xd& velocities) {
   HazardGridState state(model);
-  std::string error;
-  EXPECT_TRUE(EvaluateHazardGrid(model, velocities, kRho, &state, &error)) << error;
+  const Status status = EvaluateHazardGrid(model, velocities, kRho, &state);
+  EXPECT_TRUE(status.ok()) << status.message();
   return state;
 }
 
@@ -136,7 +134,7 @@ TEST(PersonModel, DefaultFrontalAreaAndProfile) {
   EXPECT_EQ(p.Width(-0.01), 0.0);
   // Band [0.6, 0.9] is 0.25 m of legs and 0.05 m of torso.
   EXPECT_NEAR(p.MeanWidth(0.6, 0.9), (0.25 * 0.30 + 0.05 * 0.44) / 0.3, 1e-15);
-  EXPECT_EQ(ValidatePersonModel(p), "");
+  EXPECT_TRUE(ValidatePersonModel(p).ok());
 }
 
 TEST(HazardModel, StationsAtBandMidpoints) {
@@ -233,7 +231,7 @@ TEST(HazardForce, CentreOfPressureRisesWithAGrowingProfile) {
   Eigen::Matrix3Xd vel(3, points.cols());
   for (int j = 0; j < points.cols(); ++j) vel.col(j) = Eigen::Vector3d(8.0 * (points(2, j) - 0.5), 0.0, 0.0);
   PersonHazardResult growing;
-  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &growing, nullptr));
+  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &growing).ok());
   // A shift of many centimetres, far above round-off.
   EXPECT_GT(growing.centre_of_pressure_m, uniform.centre_of_pressure_m + 0.1);
   // And a wall-jet-like profile that decays with height lowers it.
@@ -241,7 +239,7 @@ TEST(HazardForce, CentreOfPressureRisesWithAGrowingProfile) {
     vel.col(j) = Eigen::Vector3d(20.0 * std::exp(-(points(2, j) - 0.5)), 0.0, 0.0);
   }
   PersonHazardResult decaying;
-  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &decaying, nullptr));
+  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &decaying).ok());
   EXPECT_LT(decaying.centre_of_pressure_m, uniform.centre_of_pressure_m - 0.1);
 }
 
@@ -287,10 +285,10 @@ TEST(HazardIndex, ThresholdWindSpeedsGiveTheirIndex) {
     // The grid computes its index from the double force, not the stored float
     // (which rounds by 6e-8, more than the 2e-13 margin here).
     vel.colwise() = Eigen::Vector3d(u * (1.0 + 1e-13), 0.0, 0.0);
-    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s));
+    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s).ok());
     EXPECT_EQ(s.cells_per_index[i + 1], g.cell_count());
     vel.colwise() = Eigen::Vector3d(u * (1.0 - 1e-13), 0.0, 0.0);
-    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s));
+    ASSERT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s).ok());
     EXPECT_EQ(s.cells_per_index[i], g.cell_count());
   }
 }
@@ -335,7 +333,7 @@ TEST(PersonHazard, PointsWindAndBodyFrameComponents) {
   Eigen::Matrix3Xd vel(3, points.cols());
   for (int j = 0; j < points.cols(); ++j) vel.col(j) = Eigen::Vector3d(0.0, 10.0 * (points(2, j) - feet.z()), 1.0);
   PersonHazardResult r;
-  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &r, nullptr));
+  ASSERT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &r).ok());
   EXPECT_NEAR(r.wind_at_person.y(), 9.0, 1e-13);
   EXPECT_EQ(r.wind_at_person.z(), 1.0);
 
@@ -361,7 +359,7 @@ TEST(PersonHazard, SameBitsAsTheGridCellInTheSameFlow) {
     Eigen::Matrix3Xd points(3, h.person_point_count());
     h.PersonPoints(g.field_points().col(g.PointIndex(cell, 0)) - Eigen::Vector3d(0, 0, h.station_height(0)), points);
     PersonHazardResult r;
-    ASSERT_TRUE(h.EvaluatePerson(FlowAt(points, jet), kRho, 0.3, &r, nullptr));
+    ASSERT_TRUE(h.EvaluatePerson(FlowAt(points, jet), kRho, 0.3, &r).ok());
     // The same summation on the same velocities gives the same bits.
     EXPECT_EQ(static_cast<float>(r.force_n), s.force_n[cell]);
     EXPECT_EQ(r.index, s.index[cell]);
@@ -371,17 +369,19 @@ TEST(PersonHazard, SameBitsAsTheGridCellInTheSameFlow) {
 TEST(PersonHazard, BadInputIsRejectedWithAMessage) {
   const HazardModel h = MakeHazard();
   PersonHazardResult r;
-  std::string error;
   Eigen::Matrix3Xd vel = Eigen::Matrix3Xd::Zero(3, h.station_count());  // Missing the mid point.
-  EXPECT_FALSE(h.EvaluatePerson(vel, kRho, 0.0, &r, &error));
-  EXPECT_NE(error.find("need 7"), std::string::npos) << error;
+  Status status = h.EvaluatePerson(vel, kRho, 0.0, &r);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("need 7"), std::string::npos) << status.message();
   vel = Eigen::Matrix3Xd::Zero(3, h.person_point_count());
-  EXPECT_FALSE(h.EvaluatePerson(vel, 0.0, 0.0, &r, &error));
-  EXPECT_NE(error.find("air density"), std::string::npos) << error;
-  EXPECT_FALSE(h.EvaluatePerson(vel, std::nan(""), 0.0, &r, &error));
-  EXPECT_FALSE(h.EvaluatePerson(vel, kRho, std::numeric_limits<double>::infinity(), &r, &error));
-  EXPECT_NE(error.find("heading_rad"), std::string::npos) << error;
-  EXPECT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &r, &error));
+  status = h.EvaluatePerson(vel, 0.0, 0.0, &r);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("air density"), std::string::npos) << status.message();
+  EXPECT_FALSE(h.EvaluatePerson(vel, std::nan(""), 0.0, &r).ok());
+  status = h.EvaluatePerson(vel, kRho, std::numeric_limits<double>::infinity(), &r);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("heading_rad"), std::string::npos) << status.message();
+  EXPECT_TRUE(h.EvaluatePerson(vel, kRho, 0.0, &r).ok());
 }
 
 // -------------------------------------------------------------------- the grid
@@ -550,9 +550,9 @@ TEST_F(WallJetGrid, DeterministicAndAllocationFree) {
   const float* data = a.force_n.data();
   g_allocs = 0;
   g_count_allocs = true;
-  const bool ok_a = EvaluateHazardGrid(grid_, vel, kRho, &a);
-  const bool ok_b = EvaluateHazardGrid(grid_, vel, kRho, &b);
-  const bool ok_again = EvaluateHazardGrid(grid_, vel, kRho, &a);
+  const bool ok_a = EvaluateHazardGrid(grid_, vel, kRho, &a).ok();
+  const bool ok_b = EvaluateHazardGrid(grid_, vel, kRho, &b).ok();
+  const bool ok_again = EvaluateHazardGrid(grid_, vel, kRho, &a).ok();
   g_count_allocs = false;
   ASSERT_TRUE(ok_a && ok_b && ok_again);
   EXPECT_EQ(g_allocs.load(), 0) << "EvaluateHazardGrid allocated";
@@ -574,7 +574,7 @@ TEST_F(WallJetGrid, DeterministicAndAllocationFree) {
   g_allocs = 0;
   g_count_allocs = true;
   h.PersonPoints(Eigen::Vector3d(1.0, 2.0, 0.0), points);
-  const bool ok_p = h.EvaluatePerson(pvel, kRho, 0.5, &r, nullptr);
+  const bool ok_p = h.EvaluatePerson(pvel, kRho, 0.5, &r).ok();
   g_count_allocs = false;
   EXPECT_TRUE(ok_p);
   EXPECT_EQ(g_allocs.load(), 0) << "PersonPoints/EvaluatePerson allocated";
@@ -605,22 +605,24 @@ TEST(HazardGrid, EvaluateRejectsBadInputAndLeavesTheState) {
   const HazardGridModel g = MakeGrid();
   HazardGridState s(g);
   s.force_n[3] = 42.0f;
-  std::string error;
   Eigen::Matrix3Xd vel = Eigen::Matrix3Xd::Zero(3, g.point_count() - 1);
-  EXPECT_FALSE(EvaluateHazardGrid(g, vel, kRho, &s, &error));
-  EXPECT_NE(error.find("21599"), std::string::npos) << error;
+  Status status = EvaluateHazardGrid(g, vel, kRho, &s);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("21599"), std::string::npos) << status.message();
   vel = Eigen::Matrix3Xd::Zero(3, g.point_count());
-  EXPECT_FALSE(EvaluateHazardGrid(g, vel, -1.0, &s, &error));
-  EXPECT_NE(error.find("air density"), std::string::npos) << error;
-  EXPECT_FALSE(EvaluateHazardGrid(g, vel, std::numeric_limits<double>::infinity(), &s, &error));
+  status = EvaluateHazardGrid(g, vel, -1.0, &s);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("air density"), std::string::npos) << status.message();
+  EXPECT_FALSE(EvaluateHazardGrid(g, vel, std::numeric_limits<double>::infinity(), &s).ok());
   HazardGridSpec small;
   small.extent_x_m = 10.0;
   const HazardGridModel other = MakeGrid(small);
   HazardGridState wrong(other);
-  EXPECT_FALSE(EvaluateHazardGrid(g, vel, kRho, &wrong, &error));
-  EXPECT_NE(error.find("another grid"), std::string::npos) << error;
+  status = EvaluateHazardGrid(g, vel, kRho, &wrong);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("another grid"), std::string::npos) << status.message();
   EXPECT_EQ(s.force_n[3], 42.0f);
-  EXPECT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s, &error));
+  EXPECT_TRUE(EvaluateHazardGrid(g, vel, kRho, &s).ok());
   EXPECT_EQ(s.force_n[3], 0.0f);
 }
 
@@ -631,10 +633,10 @@ template <typename Edit>
 std::string PersonError(Edit edit) {
   PersonModel p;
   edit(p);
-  std::string error;
-  EXPECT_FALSE(HazardModel::Create(p, HazardThresholds{}, &error).has_value());
-  EXPECT_EQ(error, ValidatePersonModel(p));
-  return error;
+  const Result<HazardModel> m = HazardModel::Create(p, HazardThresholds{});
+  EXPECT_FALSE(m.ok());
+  EXPECT_EQ(m.message(), ValidatePersonModel(p).message());
+  return m.message();
 }
 
 TEST(Validation, PersonModel) {
@@ -654,31 +656,33 @@ TEST(Validation, PersonModel) {
   PersonModel p;
   p.station_count = kMaxPersonStations;
   p.width_profile = {{1.8, 0.35}};
-  EXPECT_EQ(ValidatePersonModel(p), "");
+  EXPECT_TRUE(ValidatePersonModel(p).ok());
 }
 
 TEST(Validation, Thresholds) {
-  EXPECT_EQ(ValidateHazardThresholds(HazardThresholds{}), "");
-  EXPECT_NE(ValidateHazardThresholds(HazardThresholds{{0.0, 133.0, 267.0}}).find("thresholds_n[0]"), std::string::npos);
-  EXPECT_NE(ValidateHazardThresholds(HazardThresholds{{67.0, 67.0, 267.0}}).find("strictly increasing"),
-            std::string::npos);
-  EXPECT_NE(ValidateHazardThresholds(HazardThresholds{{67.0, 300.0, 267.0}}).find("strictly increasing"),
-            std::string::npos);
-  EXPECT_NE(ValidateHazardThresholds(HazardThresholds{{67.0, 133.0, std::nan("")}}).find("thresholds_n[2]"),
-            std::string::npos);
-  std::string error;
-  EXPECT_FALSE(HazardModel::Create(PersonModel{}, HazardThresholds{{67.0, 60.0, 267.0}}, &error));
-  EXPECT_NE(error.find("strictly increasing"), std::string::npos) << error;
+  auto error_of = [](const HazardThresholds& t) {
+    const Status status = ValidateHazardThresholds(t);
+    EXPECT_FALSE(status.ok());
+    return status.message();
+  };
+  EXPECT_TRUE(ValidateHazardThresholds(HazardThresholds{}).ok());
+  EXPECT_NE(error_of(HazardThresholds{{0.0, 133.0, 267.0}}).find("thresholds_n[0]"), std::string::npos);
+  EXPECT_NE(error_of(HazardThresholds{{67.0, 67.0, 267.0}}).find("strictly increasing"), std::string::npos);
+  EXPECT_NE(error_of(HazardThresholds{{67.0, 300.0, 267.0}}).find("strictly increasing"), std::string::npos);
+  EXPECT_NE(error_of(HazardThresholds{{67.0, 133.0, std::nan("")}}).find("thresholds_n[2]"), std::string::npos);
+  const Result<HazardModel> m = HazardModel::Create(PersonModel{}, HazardThresholds{{67.0, 60.0, 267.0}});
+  EXPECT_FALSE(m.ok());
+  EXPECT_NE(m.message().find("strictly increasing"), std::string::npos) << m.message();
 }
 
 TEST(Validation, GridSpec) {
   auto error_of = [](auto edit) {
     HazardGridSpec s;
     edit(s);
-    std::string error;
-    EXPECT_FALSE(HazardGridModel::Create(s, PersonModel{}, HazardThresholds{}, &error).has_value());
-    EXPECT_EQ(error, ValidateHazardGridSpec(s));
-    return error;
+    const Result<HazardGridModel> m = HazardGridModel::Create(s, PersonModel{}, HazardThresholds{});
+    EXPECT_FALSE(m.ok());
+    EXPECT_EQ(m.message(), ValidateHazardGridSpec(s).message());
+    return m.message();
   };
   auto has = [](const std::string& s, const char* what) { return s.find(what) != std::string::npos; };
   EXPECT_TRUE(has(error_of([](HazardGridSpec& s) { s.cell_size_m = 0.0; }), "cell_size_m"));
@@ -696,17 +700,17 @@ TEST(Validation, GridSpec) {
                   }),
                   "limit"));
   // A bad person through the grid's Create names the person field.
-  std::string error;
   PersonModel p;
   p.mass_kg = 0.0;
-  EXPECT_FALSE(HazardGridModel::Create(HazardGridSpec{}, p, HazardThresholds{}, &error));
-  EXPECT_NE(error.find("mass_kg"), std::string::npos) << error;
+  const Result<HazardGridModel> bad_person = HazardGridModel::Create(HazardGridSpec{}, p, HazardThresholds{});
+  EXPECT_FALSE(bad_person.ok());
+  EXPECT_NE(bad_person.message().find("mass_kg"), std::string::npos) << bad_person.message();
   // Non-default but valid grids.
   HazardGridSpec s;
   s.extent_x_m = 30.0;
   s.extent_y_m = 1.5;
   s.cell_size_m = 0.5;
-  EXPECT_EQ(ValidateHazardGridSpec(s), "");
+  EXPECT_TRUE(ValidateHazardGridSpec(s).ok());
   const HazardGridModel g = MakeGrid(s);
   EXPECT_EQ(g.nx(), 60);
   EXPECT_EQ(g.ny(), 3);

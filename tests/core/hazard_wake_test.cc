@@ -33,17 +33,17 @@ MeanField RunHazard(const Eigen::Vector3d& wind) {
   spec.cell_size_m = 2.0;
   PersonModel person;
   person.station_count = 3;
-  std::string err;
-  auto grid = HazardGridModel::Create(spec, person, HazardThresholds(), &err);
-  EXPECT_TRUE(grid.has_value()) << err;
+  auto grid = HazardGridModel::Create(spec, person, HazardThresholds());
+  EXPECT_TRUE(grid.ok()) << grid.message();
   HazardGridState hs(*grid);
 
   WakeParams p;
   p.azimuth_step_rad = std::numbers::pi / 6.0;
   p.turns = TurnsToReach(test::Uh60a().rotors[0], p, 7.62,
                          HoverInducedVelocity(97900.0, kR, 1.225), 4.0 * kR);
-  auto model = WakeModel::Create({test::Uh60a()}, p, &err);
-  EXPECT_NE(model, nullptr) << err;
+  auto created = WakeModel::Create({test::Uh60a()}, p);
+  EXPECT_TRUE(created.ok()) << created.message();
+  auto model = std::move(created).value();
   auto state = model->NewState();
   WakeInputs in = model->DefaultInputs();
   in.aircraft[0].position = {0.0, 0.0, 7.62};
@@ -64,7 +64,8 @@ MeanField RunHazard(const Eigen::Vector3d& wind) {
     if (f * frame < duration - window) continue;
     flow.Refresh();
     flow.Velocity(grid->field_points(), vel);
-    EXPECT_TRUE(EvaluateHazardGrid(*grid, vel, 1.225, &hs, &err)) << err;
+    const Status status = EvaluateHazardGrid(*grid, vel, 1.225, &hs);
+    EXPECT_TRUE(status.ok()) << status.message();
     for (int c = 0; c < grid->cell_count(); ++c) {
       mf.force[c] += static_cast<double>(hs.force_n[c]);
       // Thresholds respected exactly, frame by frame, on the real field.

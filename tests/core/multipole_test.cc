@@ -533,27 +533,32 @@ TEST(MultipoleTest, OpeningCriterionWidensOnlyWhereItPays) {
 }
 
 TEST(MultipoleTest, BadOptionsGetAClearMessage) {
+  // Returns the message of a failed Create (a Create that succeeds fails the test).
+  auto error_of = [](const auto& created) {
+    EXPECT_FALSE(created.ok());
+    return created.message();
+  };
   std::string error;
   MultipoleOptions o;
   o.relative_error = 0.0;
-  EXPECT_EQ(nullptr, MultipoleEvaluator::Create(o, &error));
+  error = error_of(MultipoleEvaluator::Create(o));
   EXPECT_NE(std::string::npos, error.find("relative_error")) << error;
   o = MultipoleOptions();
   o.source_leaf_size = 0;
-  EXPECT_EQ(nullptr, ParticleMultipoleEvaluator::Create(o, &error));
+  error = error_of(ParticleMultipoleEvaluator::Create(o));
   EXPECT_NE(std::string::npos, error.find("source_leaf_size")) << error;
   o = MultipoleOptions();
   o.order = 99;
-  EXPECT_EQ(nullptr, MultipoleEvaluator::Create(o, &error));
+  error = error_of(MultipoleEvaluator::Create(o));
   EXPECT_NE(std::string::npos, error.find("order")) << error;
   for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(),
                      std::numeric_limits<double>::infinity()}) {
     o = MultipoleOptions();
     o.piece_length_leaf_radii = bad;
-    EXPECT_EQ(nullptr, MultipoleEvaluator::Create(o, &error));
+    error = error_of(MultipoleEvaluator::Create(o));
     EXPECT_NE(std::string::npos, error.find("piece_length_leaf_radii")) << error;
   }
-  EXPECT_NE(nullptr, MultipoleEvaluator::Create(MultipoleOptions(), &error));
+  EXPECT_TRUE(MultipoleEvaluator::Create(MultipoleOptions()).ok());
 }
 
 // The expansion converges: with the order forced, the error falls with p

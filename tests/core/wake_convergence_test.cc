@@ -227,15 +227,15 @@ TEST(WakeConvergenceTest, PerSegmentCutDoesNotConverge) {
 }
 
 TEST(WakeConvergenceTest, RejectsBadStretchWindow) {
-  std::string err;
   WakeParams p;
   for (double w : {-0.1, 7.0, std::nan("")}) {
     p.stretch_window_rad = w;
-    EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr) << w;
-    EXPECT_NE(err.find("stretch_window_rad"), std::string::npos) << w;
+    const auto model = WakeModel::Create({test::Uh60a()}, p);
+    EXPECT_FALSE(model.ok()) << w;
+    EXPECT_NE(model.message().find("stretch_window_rad"), std::string::npos) << w;
   }
   p.stretch_window_rad = 0.0;  // The per-segment cut.
-  EXPECT_NE(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
+  EXPECT_TRUE(WakeModel::Create({test::Uh60a()}, p).ok());
 }
 
 }  // namespace

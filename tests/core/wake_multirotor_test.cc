@@ -33,9 +33,9 @@ Eigen::VectorXd RunPair(double separation_m, bool with_second) {
   p.turns = 3.0;
   std::vector<AircraftType> types = {test::Uh60a()};
   if (with_second) types.push_back(test::Uh60a());
-  std::string err;
-  auto m = WakeModel::Create(types, p, &err);
-  EXPECT_NE(m, nullptr) << err;
+  auto created = WakeModel::Create(types, p);
+  EXPECT_TRUE(created.ok()) << created.message();
+  auto m = std::move(created).value();
   auto s = m->NewState();
   WakeInputs in = m->DefaultInputs();
   in.aircraft[0].position = {0.0, 0.0, 300.0};
@@ -71,9 +71,9 @@ TEST(WakeMultirotorTest, MovingTiltedHubReleasesAtItsTips) {
   WakeParams p;
   p.ground_plane = false;
   p.turns = 2.0;
-  std::string err;
-  auto m = WakeModel::Create({t}, p, &err);
-  ASSERT_NE(m, nullptr) << err;
+  auto created = WakeModel::Create({t}, p);
+  ASSERT_TRUE(created.ok()) << created.message();
+  auto m = std::move(created).value();
   auto s = m->NewState();
   WakeInputs in = m->DefaultInputs();
   in.aircraft[0].position = {0.0, 0.0, 300.0};

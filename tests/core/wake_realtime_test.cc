@@ -416,10 +416,10 @@ TEST(WakeRealtimeTest, MarkersKeepTheirReleaseClock) {
     p.turns = 3.0;
     p.root_trailer = true;
     p.release_steps_per_convection_step = k;
-    std::string err;
     WakeRun run;
-    run.model = WakeModel::Create({test::Uh60a(), test::Uh60a()}, p, &err);
-    EXPECT_NE(run.model, nullptr) << err;
+    auto model = WakeModel::Create({test::Uh60a(), test::Uh60a()}, p);
+    EXPECT_TRUE(model.ok()) << model.message();
+    run.model = std::move(model).value();
     run.state = run.model->NewState();
     run.inputs = run.model->DefaultInputs();
     run.inputs.aircraft[0].position = {0.0, 0.0, 7.62};
@@ -471,13 +471,13 @@ TEST(WakeRealtimeTest, MarkersKeepTheirReleaseClock) {
 }
 
 TEST(WakeRealtimeTest, RejectsBadReleaseSteps) {
-  std::string err;
   WakeParams p;
   p.release_steps_per_convection_step = 0;
-  EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
-  EXPECT_NE(err.find("release_steps_per_convection_step"), std::string::npos);
+  const auto zero = WakeModel::Create({test::Uh60a()}, p);
+  EXPECT_FALSE(zero.ok());
+  EXPECT_NE(zero.message().find("release_steps_per_convection_step"), std::string::npos);
   p.release_steps_per_convection_step = 65;
-  EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
+  EXPECT_FALSE(WakeModel::Create({test::Uh60a()}, p).ok());
 }
 
 }  // namespace

@@ -74,10 +74,10 @@ Fixture Make(int release_steps = 1) {
   WakeParams p;
   p.turns = 3.0;
   p.release_steps_per_convection_step = release_steps;
-  std::string err;
   Fixture f;
-  f.model = WakeModel::Create({test::Uh60a()}, p, &err);
-  EXPECT_NE(f.model, nullptr) << err;
+  auto model = WakeModel::Create({test::Uh60a()}, p);
+  EXPECT_TRUE(model.ok()) << model.message();
+  f.model = std::move(model).value();
   f.state = f.model->NewState();
   f.inputs = f.model->DefaultInputs();
   f.inputs.aircraft[0].position = {0.0, 0.0, 7.62};

@@ -502,20 +502,22 @@ TEST(WakeTest, NonFiniteVelocityIsRejectedAndCounted) {
 }
 
 TEST(WakeTest, RejectsBadParameters) {
-  std::string err;
   WakeParams p;
   p.azimuth_step_rad = 0.0;
-  EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
-  EXPECT_NE(err.find("azimuth_step_rad"), std::string::npos);
+  auto model = WakeModel::Create({test::Uh60a()}, p);
+  EXPECT_FALSE(model.ok());
+  EXPECT_NE(model.message().find("azimuth_step_rad"), std::string::npos);
   p = WakeParams();
   p.turns = std::nan("");
-  EXPECT_EQ(WakeModel::Create({test::Uh60a()}, p, &err), nullptr);
-  EXPECT_NE(err.find("turns"), std::string::npos);
+  model = WakeModel::Create({test::Uh60a()}, p);
+  EXPECT_FALSE(model.ok());
+  EXPECT_NE(model.message().find("turns"), std::string::npos);
   AircraftType bad = test::Uh60a();
   bad.rotors[0].radius_m = -1.0;
-  EXPECT_EQ(WakeModel::Create({bad}, WakeParams(), &err), nullptr);
-  EXPECT_NE(err.find("main"), std::string::npos);
-  EXPECT_EQ(WakeModel::Create({}, WakeParams(), &err), nullptr);
+  model = WakeModel::Create({bad}, WakeParams());
+  EXPECT_FALSE(model.ok());
+  EXPECT_NE(model.message().find("main"), std::string::npos);
+  EXPECT_FALSE(WakeModel::Create({}, WakeParams()).ok());
 }
 
 }  // namespace

@@ -93,9 +93,9 @@ WallJet RunWallJet(const AircraftType& type, double hub, double duration, double
   WakeParams p;
   p.azimuth_step_rad = kPi / 6.0;  // wake_test.cc's ground-effect fixture.
   p.turns = std::min(60.0, TurnsToReach(rotor, p, hub, o.v_h, 5.0 * r));
-  std::string err;
-  auto model = WakeModel::Create({type}, p, &err);
-  EXPECT_NE(model, nullptr) << err;
+  auto created = WakeModel::Create({type}, p);
+  EXPECT_TRUE(created.ok()) << created.message();
+  auto model = std::move(created).value();
   auto state = model->NewState();
   WakeInputs in = model->DefaultInputs();
   in.aircraft[0].position = {0.0, 0.0, hub};

@@ -33,13 +33,13 @@ struct WakeRun {
 };
 
 // Builds a WakeRun with params p, hub height hub_z (m) and thrust (N); a bad
-// p fails the calling test (model null).
+// p fails the calling test.
 inline WakeRun MakeUh60aRun(const core::WakeParams& p, double hub_z,
                             double thrust_n = kUh60aWeight) {
-  std::string err;
   WakeRun run;
-  run.model = core::WakeModel::Create({Uh60a()}, p, &err);
-  EXPECT_NE(run.model, nullptr) << err;
+  auto model = core::WakeModel::Create({Uh60a()}, p);
+  EXPECT_TRUE(model.ok()) << model.message();
+  run.model = std::move(model).value();
   run.state = run.model->NewState();
   run.inputs = run.model->DefaultInputs();
   run.inputs.aircraft[0].position = {0.0, 0.0, hub_z};

@@ -16,8 +16,9 @@
 #define RW_CORE_AERO_COEFFICIENTS_H_
 
 #include <numbers>
-#include <string>
 #include <vector>
+
+#include "rw/core/status.h"
 
 namespace rw::core {
 
@@ -71,11 +72,11 @@ struct NewtonianBlendModel {
   double suction_fade_rad = 15.0 * std::numbers::pi / 180.0;
 };
 
-// Returns true if every parameter of model is finite and in range
+// Returns OK if every parameter of model is finite and in range
 // (k1, k2, cd0, slope >= 0; 0 <= blend_start < blend_end <= pi/2;
-// -3 <= cp_separated, cp_base <= 0; 0 < suction_fade <= pi/2); otherwise
-// returns false and sets *error (naming the field) if error is not null.
-bool ValidateNewtonianBlend(const NewtonianBlendModel& model, std::string* error);
+// -3 <= cp_separated, cp_base <= 0; 0 < suction_fade <= pi/2); otherwise an
+// error naming the field.
+Status ValidateNewtonianBlend(const NewtonianBlendModel& model);
 
 // Returns the weight (0..1) of the Newtonian model at incidence iota (rad,
 // 0..pi/2): 0 below blend_start, 1 above blend_end, a C1 smoothstep between.
@@ -152,9 +153,9 @@ struct AeroTable {
   std::vector<double> cm;
 };
 
-// Returns true if table is a complete finite grid covering the full range
-// (see AeroTable); otherwise returns false and sets *error if not null.
-bool ValidateAeroTable(const AeroTable& table, std::string* error);
+// Returns OK if table is a complete finite grid covering the full range
+// (see AeroTable); otherwise an error saying what is wrong.
+Status ValidateAeroTable(const AeroTable& table);
 
 // Returns the bilinear interpolation of table at alpha (rad; any value, taken
 // modulo 2 pi into [-pi, pi]) and beta (rad, REQUIRES: -pi/2 <= beta <= pi/2).

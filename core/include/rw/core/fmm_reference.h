@@ -10,11 +10,11 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <string>
 
 #include "rw/core/multipole.h"
 #include "rw/core/parallel.h"
 #include "rw/core/segments.h"
+#include "rw/core/status.h"
 #include "rw/core/vortex_core.h"
 
 namespace rw::core {
@@ -23,10 +23,11 @@ namespace rw::core {
 // u(x) = (1/4 pi) sum_i alpha_i x (x - y_i) / |x - y_i|^3.
 class ParticleMultipoleEvaluator final {
  public:
-  // Returns an evaluator, or nullptr with *error set if options are invalid.
-  static std::unique_ptr<ParticleMultipoleEvaluator> Create(const MultipoleOptions& options,
-                                                            std::string* error);
-  // REQUIRES: ValidateMultipoleOptions(options) is empty (asserted).
+  // Returns an evaluator, or the error of ValidateMultipoleOptions if options
+  // are invalid.
+  static Result<std::unique_ptr<ParticleMultipoleEvaluator>> Create(
+      const MultipoleOptions& options);
+  // REQUIRES: ValidateMultipoleOptions(options).ok() (asserted).
   explicit ParticleMultipoleEvaluator(const MultipoleOptions& options = {});
   ~ParticleMultipoleEvaluator();
   ParticleMultipoleEvaluator(const ParticleMultipoleEvaluator&) = delete;

@@ -25,10 +25,10 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
-#include <optional>
-#include <string>
 #include <utility>
 #include <vector>
+
+#include "rw/core/status.h"
 
 namespace rw::core {
 
@@ -114,17 +114,17 @@ struct HazardGridSpec {
   double cell_size_m = 1.0;            // Cell edge (m), > 0; the force is evaluated at cell centres.
 };
 
-// Returns "" if the person model is valid, else a message naming the field
-// and what is wrong with it.
-std::string ValidatePersonModel(const PersonModel& person);
+// Returns OK if the person model is valid, else an error naming the field and
+// what is wrong with it.
+Status ValidatePersonModel(const PersonModel& person);
 
-// Returns "" if the thresholds are positive, finite and strictly increasing,
-// else a message naming the offending value.
-std::string ValidateHazardThresholds(const HazardThresholds& thresholds);
+// Returns OK if the thresholds are positive, finite and strictly increasing,
+// else an error naming the offending value.
+Status ValidateHazardThresholds(const HazardThresholds& thresholds);
 
-// Returns "" if the grid spec is valid (finite, extents and cell > 0, extents
-// whole numbers of cells, at most kMaxHazardGridCells cells), else a message.
-std::string ValidateHazardGridSpec(const HazardGridSpec& spec);
+// Returns OK if the grid spec is valid (finite, extents and cell > 0, extents
+// whole numbers of cells, at most kMaxHazardGridCells cells), else an error.
+Status ValidateHazardGridSpec(const HazardGridSpec& spec);
 
 // Returns the hazard index 0..3 of a force (N): the number of thresholds the
 // force reaches. A force exactly equal to a threshold reaches it (F >= t1 -> 1,
@@ -153,11 +153,9 @@ struct PersonHazardResult {
 // The person and the thresholds turned into stations: immutable after Create.
 class HazardModel {
  public:
-  // Returns the model, or nullopt with *error (if not null) set to a message
-  // naming the invalid field.
-  static std::optional<HazardModel> Create(const PersonModel& person,
-                                           const HazardThresholds& thresholds,
-                                           std::string* error);
+  // Returns the model, or an error naming the invalid field.
+  static Result<HazardModel> Create(const PersonModel& person,
+                                    const HazardThresholds& thresholds);
 
   // Returns the person model it was built from.
   const PersonModel& person() const { return person_; }
@@ -185,13 +183,14 @@ class HazardModel {
   // Computes the hazard from the air velocities (m/s, site frame, relative to
   // the surface the person stands on) at the points PersonPoints wrote, for air
   // density rho (kg/m^3) and heading heading_rad (rad, counter-clockwise from
-  // site +x about +z: the person faces (cos, sin, 0)). Returns false with
-  // *error (if not null) set when the input is invalid (wrong column count,
-  // non-positive or non-finite density, non-finite heading); non-finite
-  // velocities give a non-finite force and index 3. Does not allocate on success.
-  bool EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-                      double air_density_kg_m3, double heading_rad,
-                      PersonHazardResult* result, std::string* error) const;
+  // site +x about +z: the person faces (cos, sin, 0)) into *result. Returns
+  // an error, leaving *result unchanged, when the input is invalid (wrong
+  // column count, non-positive or non-finite density, non-finite heading);
+  // non-finite velocities give a non-finite force and index 3. Does not
+  // allocate on success.
+  Status EvaluatePerson(const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                        double air_density_kg_m3, double heading_rad,
+                        PersonHazardResult* result) const;
 
  private:
   HazardModel() = default;
@@ -209,12 +208,9 @@ class HazardModel {
 // flow at all field_points() in one batch.
 class HazardGridModel {
  public:
-  // Returns the model, or nullopt with *error (if not null) set to a message
-  // naming the invalid field.
-  static std::optional<HazardGridModel> Create(const HazardGridSpec& spec,
-                                               const PersonModel& person,
-                                               const HazardThresholds& thresholds,
-                                               std::string* error);
+  // Returns the model, or an error naming the invalid field.
+  static Result<HazardGridModel> Create(const HazardGridSpec& spec, const PersonModel& person,
+                                        const HazardThresholds& thresholds);
 
   // Returns the person/threshold model used in every cell.
   const HazardModel& hazard() const { return hazard_; }
@@ -269,14 +265,13 @@ struct HazardGridState {
 
 // Computes the force and index of every cell from the air velocities (m/s, site
 // frame, relative to the deck) at model.field_points(), for air density rho
-// (kg/m^3). Returns false with *error (if not null) set, leaving the state
-// unchanged, if velocities does not have point_count() columns, the density is
-// not positive and finite, or the state was not made for this model. Does not
-// allocate on success.
-bool EvaluateHazardGrid(const HazardGridModel& model,
-                        const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-                        double air_density_kg_m3, HazardGridState* state,
-                        std::string* error = nullptr);
+// (kg/m^3); max_force_n is the largest double force. Returns an error,
+// leaving the state unchanged, if velocities does not have point_count()
+// columns, the density is not positive and finite, or the state was not made
+// for this model. Does not allocate on success.
+Status EvaluateHazardGrid(const HazardGridModel& model,
+                          const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                          double air_density_kg_m3, HazardGridState* state);
 
 // Computes the force and index of the cells [first_cell, first_cell + count)
 // from the air velocities (m/s, site frame, relative to the deck) at their
@@ -284,13 +279,14 @@ bool EvaluateHazardGrid(const HazardGridModel& model,
 // is station k of cell first_cell + i), then recomputes the state's summary
 // (cells_per_index, max_force_n, max_force_cell, nonfinite_cells) over the
 // whole grid. Each cell gets the same bits as a whole-grid evaluation with
-// the same velocities. For grids refreshed in slices over several frames.
-// Returns false with *error set, leaving the state unchanged, on a bad range,
-// a wrong column count, a bad density or a state of another grid.
-bool EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int count,
-                             const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
-                             double air_density_kg_m3, HazardGridState* state,
-                             std::string* error = nullptr);
+// the same velocities; max_force_n is taken from the float forces (the
+// other cells' doubles are gone), so it can differ from a whole-grid
+// evaluation's by the float rounding. For grids refreshed in slices over
+// several frames. Returns an error, leaving the state unchanged, on a bad
+// range, a wrong column count, a bad density or a state of another grid.
+Status EvaluateHazardGridCells(const HazardGridModel& model, int first_cell, int count,
+                               const Eigen::Ref<const Eigen::Matrix3Xd>& velocities,
+                               double air_density_kg_m3, HazardGridState* state);
 
 }  // namespace rw::core
 

@@ -33,11 +33,11 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <string>
 
 #include "rw/core/induced_velocity.h"
 #include "rw/core/parallel.h"
 #include "rw/core/segments.h"
+#include "rw/core/status.h"
 #include "rw/core/vortex_core.h"
 
 namespace rw::core {
@@ -89,9 +89,9 @@ struct MultipoleOptions {
   ParallelFor parallel_for = SerialFor;
 };
 
-// Returns an empty string if options are valid, otherwise a message naming
-// the bad field, its value and the allowed range.
-std::string ValidateMultipoleOptions(const MultipoleOptions& options);
+// Returns OK if options are valid, otherwise an error naming the bad field,
+// its value and the allowed range.
+Status ValidateMultipoleOptions(const MultipoleOptions& options);
 
 // Counters of the last evaluation (for tests and benchmarks).
 struct MultipoleStats {
@@ -112,10 +112,10 @@ struct MultipoleStats {
 // The multipole evaluator for straight vortex segments with a viscous core.
 class MultipoleEvaluator final : public InducedVelocityEvaluator {
  public:
-  // Returns an evaluator, or nullptr with *error set if options are invalid.
-  static std::unique_ptr<MultipoleEvaluator> Create(const MultipoleOptions& options,
-                                                    std::string* error);
-  // REQUIRES: ValidateMultipoleOptions(options) is empty (asserted).
+  // Returns an evaluator, or the error of ValidateMultipoleOptions if options
+  // are invalid.
+  static Result<std::unique_ptr<MultipoleEvaluator>> Create(const MultipoleOptions& options);
+  // REQUIRES: ValidateMultipoleOptions(options).ok() (asserted).
   explicit MultipoleEvaluator(const MultipoleOptions& options = {});
   ~MultipoleEvaluator() override;
   MultipoleEvaluator(const MultipoleEvaluator&) = delete;

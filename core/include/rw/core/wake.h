@@ -15,13 +15,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "rw/core/aircraft_type.h"
 #include "rw/core/flow_field.h"
 #include "rw/core/induced_velocity.h"
 #include "rw/core/segments.h"
+#include "rw/core/status.h"
 #include "rw/core/vortex_core.h"
 
 namespace rw::core {
@@ -143,9 +143,9 @@ struct WakeData;  // core/src/wake_internal.h
 // The immutable wake model of all rotors of all aircraft at one site.
 class WakeModel {
  public:
-  // Builds a model; on bad parameters returns nullptr and sets *error.
-  static std::unique_ptr<WakeModel> Create(std::vector<AircraftType> aircraft,
-                                           const WakeParams& params, std::string* error);
+  // Builds a model, or returns an error naming the bad parameter or rotor.
+  static Result<std::unique_ptr<WakeModel>> Create(std::vector<AircraftType> aircraft,
+                                                   const WakeParams& params);
 
   // Returns inputs with each aircraft at position zero, every rotor at its
   // catalog speed and thrust = thrust_share x the type's default gross weight.
