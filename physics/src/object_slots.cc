@@ -6,12 +6,11 @@
 
 namespace rw::physics {
 
-ObjectHandle WorldImpl::Add(const ObjectSpec& spec, std::string* error) {
+core::Result<ObjectHandle> WorldImpl::Add(const ObjectSpec& spec) {
   EnsureOdeForThisThread();
-  if (!ValidateObjectSpec(spec, error)) return ObjectHandle{};
+  if (core::Status s = ValidateObjectSpec(spec); !s.ok()) return s;
   if (Find(spec.object_id).valid()) {
-    if (error != nullptr) *error = "object '" + spec.object_id + "': object_id already in use";
-    return ObjectHandle{};
+    return core::Status::Error("object '" + spec.object_id + "': object_id already in use");
   }
   Vector3d top = spec.initial_position;  // A cable's top node: its hook, if attached.
   bool top_known = spec.attached_to.empty();
@@ -32,13 +31,10 @@ ObjectHandle WorldImpl::Add(const ObjectSpec& spec, std::string* error) {
     const double eps = 1e-9 * std::max(1.0, std::abs(z_lie));
     const bool hangs = (spec.initial_orientation.normalized() * Vector3d(0, 0, -1)).z() < -1e-9;
     if (top_known && (!(top.z() >= z_lie - eps) || (hangs && !(top.z() > z_lie + eps)))) {
-      if (error != nullptr) {
-        *error = "object '" + spec.object_id + "': its top (" +
-                 (spec.attached_to.empty() ? std::string("initial_position") :
-                                             "hook '" + spec.attached_to + "'") +
-                 ", z = " + Num(top.z()) + " m) is not above the landing surface";
-      }
-      return ObjectHandle{};
+      return core::Status::Error("object '" + spec.object_id + "': its top (" +
+                                 (spec.attached_to.empty() ? std::string("initial_position") :
+                                                             "hook '" + spec.attached_to + "'") +
+                                 ", z = " + Num(top.z()) + " m) is not above the landing surface");
     }
   }
   uint32_t index = 0;

@@ -7,32 +7,30 @@
 namespace rw::physics {
 namespace {
 
+using core::Status;
+
 std::string Num(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
 
-bool Fail(const ObjectSpec& spec, const std::string& field, const std::string& what,
-          std::string* error) {
-  if (error != nullptr) {
-    *error = "object '" + spec.object_id + "': field '" + field + "' " + what;
-  }
-  return false;
+Status Fail(const ObjectSpec& spec, const std::string& field, const std::string& what) {
+  return Status::Error("object '" + spec.object_id + "': field '" + field + "' " + what);
 }
 
-bool Positive(const ObjectSpec& spec, double v, const std::string& field, std::string* error) {
+Status Positive(const ObjectSpec& spec, double v, const std::string& field) {
   if (!std::isfinite(v) || v <= 0.0) {
-    return Fail(spec, field, "must be a finite number > 0 (got " + Num(v) + ")", error);
+    return Fail(spec, field, "must be a finite number > 0 (got " + Num(v) + ")");
   }
-  return true;
+  return Status::Ok();
 }
 
-bool NonNegative(const ObjectSpec& spec, double v, const std::string& field, std::string* error) {
+Status NonNegative(const ObjectSpec& spec, double v, const std::string& field) {
   if (!std::isfinite(v) || v < 0.0) {
-    return Fail(spec, field, "must be a finite number >= 0 (got " + Num(v) + ")", error);
+    return Fail(spec, field, "must be a finite number >= 0 (got " + Num(v) + ")");
   }
-  return true;
+  return Status::Ok();
 }
 
 }  // namespace
@@ -56,85 +54,80 @@ std::optional<ShapeKind> ParseShapeName(std::string_view name) {
   return std::nullopt;
 }
 
-bool ValidateObjectSpec(const ObjectSpec& spec, std::string* error) {
+Status ValidateObjectSpec(const ObjectSpec& spec) {
   if (spec.object_id.empty() || spec.object_id.size() > 63) {
-    return Fail(spec, "object_id", "must have 1..63 characters (ICD string<64>)", error);
+    return Fail(spec, "object_id", "must have 1..63 characters (ICD string<64>)");
   }
   const Eigen::Vector3d& d = spec.dimensions;
   switch (spec.shape) {
     case ShapeKind::kBox:
-      if (!Positive(spec, d.x(), "dimensions[0] (box x edge)", error)) return false;
-      if (!Positive(spec, d.y(), "dimensions[1] (box y edge)", error)) return false;
-      if (!Positive(spec, d.z(), "dimensions[2] (box z edge)", error)) return false;
+      if (Status e = Positive(spec, d.x(), "dimensions[0] (box x edge)"); !e.ok()) return e;
+      if (Status e = Positive(spec, d.y(), "dimensions[1] (box y edge)"); !e.ok()) return e;
+      if (Status e = Positive(spec, d.z(), "dimensions[2] (box z edge)"); !e.ok()) return e;
       break;
     case ShapeKind::kSphere:
-      if (!Positive(spec, d.x(), "dimensions[0] (sphere radius)", error)) return false;
+      if (Status e = Positive(spec, d.x(), "dimensions[0] (sphere radius)"); !e.ok()) return e;
       break;
     case ShapeKind::kCylinder:
-      if (!Positive(spec, d.x(), "dimensions[0] (cylinder radius)", error)) return false;
-      if (!Positive(spec, d.z(), "dimensions[2] (cylinder length)", error)) return false;
+      if (Status e = Positive(spec, d.x(), "dimensions[0] (cylinder radius)"); !e.ok()) return e;
+      if (Status e = Positive(spec, d.z(), "dimensions[2] (cylinder length)"); !e.ok()) return e;
       break;
     case ShapeKind::kCapsule:
-      if (!Positive(spec, d.x(), "dimensions[0] (capsule radius)", error)) return false;
-      if (!Positive(spec, d.z(), "dimensions[2] (capsule length)", error)) return false;
+      if (Status e = Positive(spec, d.x(), "dimensions[0] (capsule radius)"); !e.ok()) return e;
+      if (Status e = Positive(spec, d.z(), "dimensions[2] (capsule length)"); !e.ok()) return e;
       if (d.z() < 2.0 * d.x()) {
-        return Fail(spec, "dimensions", "capsule length (tip to tip, z) must be >= 2 x radius (x)",
-                    error);
+        return Fail(spec, "dimensions", "capsule length (tip to tip, z) must be >= 2 x radius (x)");
       }
       break;
     case ShapeKind::kCable:
-      if (!Positive(spec, d.x(), "dimensions[0] (cable diameter)", error)) return false;
-      if (!Positive(spec, d.z(), "dimensions[2] (cable length)", error)) return false;
+      if (Status e = Positive(spec, d.x(), "dimensions[0] (cable diameter)"); !e.ok()) return e;
+      if (Status e = Positive(spec, d.z(), "dimensions[2] (cable length)"); !e.ok()) return e;
       break;
   }
-  if (!Positive(spec, spec.mass_kg, "mass_kg", error)) return false;
-  if (!NonNegative(spec, spec.friction, "friction", error)) return false;
+  if (Status e = Positive(spec, spec.mass_kg, "mass_kg"); !e.ok()) return e;
+  if (Status e = NonNegative(spec, spec.friction, "friction"); !e.ok()) return e;
   if (!std::isfinite(spec.restitution) || spec.restitution < 0.0 || spec.restitution > 1.0) {
-    return Fail(spec, "restitution", "must be in [0, 1] (got " + Num(spec.restitution) + ")",
-                error);
+    return Fail(spec, "restitution", "must be in [0, 1] (got " + Num(spec.restitution) + ")");
   }
-  if (!NonNegative(spec, spec.aero.k1, "aero.k1", error)) return false;
-  if (!NonNegative(spec, spec.aero.k2, "aero.k2", error)) return false;
-  if (!NonNegative(spec, spec.aero.cd0, "aero.cd0", error)) return false;
-  if (!NonNegative(spec, spec.aero.reference_area_m2, "aero.reference_area_m2", error)) {
-    return false;
+  if (Status e = NonNegative(spec, spec.aero.k1, "aero.k1"); !e.ok()) return e;
+  if (Status e = NonNegative(spec, spec.aero.k2, "aero.k2"); !e.ok()) return e;
+  if (Status e = NonNegative(spec, spec.aero.cd0, "aero.cd0"); !e.ok()) return e;
+  if (Status e = NonNegative(spec, spec.aero.reference_area_m2, "aero.reference_area_m2"); !e.ok()) {
+    return e;
   }
   if (!std::isfinite(spec.aero.cp_separated) || spec.aero.cp_separated > 0.0 ||
       spec.aero.cp_separated < -3.0) {
     return Fail(spec, "aero.cp_separated",
                 "must be a suction pressure coefficient in [-3, 0] (got " +
-                    Num(spec.aero.cp_separated) + ")",
-                error);
+                    Num(spec.aero.cp_separated) + ")");
   }
   if (spec.aero.table != nullptr) {
-    std::string why;
-    if (!core::ValidateAeroTable(*spec.aero.table, &why)) {
-      return Fail(spec, "aero.table", "is invalid: " + why, error);
+    if (Status why = core::ValidateAeroTable(*spec.aero.table); !why.ok()) {
+      return Fail(spec, "aero.table", "is invalid: " + why.message());
     }
   }
   if (!spec.initial_position.allFinite()) {
-    return Fail(spec, "initial_position", "must be finite", error);
+    return Fail(spec, "initial_position", "must be finite");
   }
   const Eigen::Vector4d q = spec.initial_orientation.coeffs();
   if (!q.allFinite() || std::abs(q.norm() - 1.0) > 1e-3) {
     return Fail(spec, "initial_orientation",
                 "must be a unit quaternion [w, x, y, z] (norm within 1e-3 of 1, got " +
-                    Num(q.norm()) + ")",
-                error);
+                    Num(q.norm()) + ")");
   }
   if (spec.shape == ShapeKind::kCable) {
     if (spec.cable_segments < 1 || spec.cable_segments > 200) {
       return Fail(spec, "cable_segments",
-                  "must be in 1..200 (got " + std::to_string(spec.cable_segments) + ")", error);
+                  "must be in 1..200 (got " + std::to_string(spec.cable_segments) + ")");
     }
     if (d.z() / spec.cable_segments <= d.x()) {
       return Fail(spec, "cable_segments",
-                  "gives links (length / cable_segments) no longer than the diameter", error);
+                  "gives links (length / cable_segments) no longer than the diameter");
     }
   } else if (!spec.attached_to.empty()) {
-    return Fail(spec, "attached_to", "is only allowed for a CABLE", error);
+    return Fail(spec, "attached_to", "is only allowed for a CABLE");
   }
-  return true;
+  return Status::Ok();
 }
 
 double GeometricReferenceArea(const ObjectSpec& spec) {

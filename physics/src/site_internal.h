@@ -148,16 +148,17 @@ struct SiteSnapshotData {
 };
 
 // Creates the wake of an aircraft of type for a frame of period dt (s),
-// starting at input's pose. Returns null with *error on failure.
-std::unique_ptr<WakeSlot> NewWakeSlot(const SiteModel& model, const core::AircraftType& type,
-                                      const AircraftInput& input, double rho_kg_m3, double dt,
-                                      std::string* error);
+// starting at input's pose, or returns the wake model's error.
+core::Result<std::unique_ptr<WakeSlot>> NewWakeSlot(const SiteModel& model,
+                                                    const core::AircraftType& type,
+                                                    const AircraftInput& input, double rho_kg_m3,
+                                                    double dt);
 
-// Builds the wake model of a slot from its turns and frame step.
-std::unique_ptr<core::WakeModel> BuildSlotWakeModel(const SiteModel& model,
-                                                    const core::AircraftType& type, double turns,
-                                                    int release_steps_per_convection_step,
-                                                    std::string* error);
+// Builds the wake model of a slot from its turns and frame step, or returns
+// the error of core::WakeModel::Create.
+core::Result<std::unique_ptr<core::WakeModel>> BuildSlotWakeModel(
+    const SiteModel& model, const core::AircraftType& type, double turns,
+    int release_steps_per_convection_step);
 
 // Fills the slot's wake inputs from an aircraft input (pose, thrust, rotor
 // speeds, environment).

@@ -46,8 +46,7 @@ Status CheckKey(const std::string& field, const std::string& key) {
 }
 
 Status ValidateConfig(const SiteConfig& c) {
-  std::string error;
-  if (!ValidateWorldParams(c.world, &error)) return Status::Error("world: " + error);
+  if (Status s = ValidateWorldParams(c.world); !s.ok()) return s.WithContext("world");
   const SiteWakePolicy& p = c.wake_policy;
   if (!(p.ground_effect_height_radii >= 0.0) || !std::isfinite(p.ground_effect_height_radii)) {
     return Status::Error("wake_policy.ground_effect_height_radii must be finite and >= 0, got " +
@@ -77,9 +76,7 @@ Status ValidateConfig(const SiteConfig& c) {
   }
   core::MultipoleOptions mo;
   mo.relative_error = c.relative_error;
-  if (const std::string e = core::ValidateMultipoleOptions(mo); !e.empty()) {
-    return Status::Error("relative_error: " + e);
-  }
+  if (Status s = core::ValidateMultipoleOptions(mo); !s.ok()) return s.WithContext("relative_error");
   if (!std::isfinite(c.frame_rate_hz) || c.frame_rate_hz > 1000.0) {
     return Status::Error("frame_rate_hz must be finite and <= 1000 (<= 0: blade passage), got " +
                          Num(c.frame_rate_hz));
@@ -111,9 +108,8 @@ Status ValidateConfig(const SiteConfig& c) {
     core::WakeParams params = c.wake;
     params.turns = c.wake_policy.min_turns;
     params.release_steps_per_convection_step = std::max(1, c.wake.release_steps_per_convection_step);
-    std::string e;
-    if (core::WakeModel::Create({t}, params, &e) == nullptr) {
-      return Status::Error("aircraft type '" + t.name + "': wake: " + e);
+    if (const auto wake = core::WakeModel::Create({t}, params); !wake.ok()) {
+      return wake.status().WithContext("aircraft type '" + t.name + "': wake");
     }
   }
   if (c.hazard.enabled) {
@@ -122,14 +118,13 @@ Status ValidateConfig(const SiteConfig& c) {
     }
     core::HazardGridSpec spec = c.hazard.grid;
     spec.deck_height_m = c.world.ground.deck_height_m;
-    std::string e;
-    if (!core::HazardGridModel::Create(spec, c.hazard.person, c.hazard.thresholds, &e)) {
-      return Status::Error("hazard: " + e);
+    if (const auto grid = core::HazardGridModel::Create(spec, c.hazard.person, c.hazard.thresholds);
+        !grid.ok()) {
+      return grid.status().WithContext("hazard");
     }
   } else {
-    std::string e;
-    if (!core::HazardModel::Create(c.hazard.person, c.hazard.thresholds, &e)) {
-      return Status::Error("hazard: " + e);
+    if (const auto hazard = core::HazardModel::Create(c.hazard.person, c.hazard.thresholds); !hazard.ok()) {
+      return hazard.status().WithContext("hazard");
     }
   }
   return Status::Ok();
@@ -303,8 +298,7 @@ core::Status ValidateEnvironment(const SiteModel& model, const core::WakeEnviron
 }
 
 core::Status ValidateSiteObject(const SiteModel& model, const ObjectSpec& spec) {
-  std::string error;
-  if (!ValidateObjectSpec(spec, &error)) return Status::Error(error);
+  if (Status s = ValidateObjectSpec(spec); !s.ok()) return s;
   if (Status s = CheckPosition(model, "object '" + spec.object_id + "': initial_position",
                                spec.initial_position);
       !s.ok()) {
@@ -324,19 +318,19 @@ core::Status ValidateSiteObject(const SiteModel& model, const ObjectSpec& spec) 
   return Status::Ok();
 }
 
-std::unique_ptr<core::WakeModel> BuildSlotWakeModel(const SiteModel& model,
-                                                    const core::AircraftType& type, double turns,
-                                                    int release_steps_per_convection_step,
-                                                    std::string* error) {
+core::Result<std::unique_ptr<core::WakeModel>> BuildSlotWakeModel(
+    const SiteModel& model, const core::AircraftType& type, double turns,
+    int release_steps_per_convection_step) {
   core::WakeParams params = model.config().wake;
   params.turns = turns;
   params.release_steps_per_convection_step = release_steps_per_convection_step;
-  return core::WakeModel::Create({type}, params, error);
+  return core::WakeModel::Create({type}, params);
 }
 
-std::unique_ptr<WakeSlot> NewWakeSlot(const SiteModel& model, const core::AircraftType& type,
-                                      const AircraftInput& input, double rho_kg_m3, double dt,
-                                      std::string* error) {
+core::Result<std::unique_ptr<WakeSlot>> NewWakeSlot(const SiteModel& model,
+                                                    const core::AircraftType& type,
+                                                    const AircraftInput& input, double rho_kg_m3,
+                                                    double dt) {
   auto slot = std::make_unique<WakeSlot>();
   slot->aircraft_id = input.aircraft_id;
   slot->type = &type;
@@ -350,8 +344,9 @@ std::unique_ptr<WakeSlot> NewWakeSlot(const SiteModel& model, const core::Aircra
     k = std::clamp(static_cast<int>(std::lround(dt / wake_step)), 1, 64);
   }
   slot->release_steps_per_convection_step = k;
-  slot->model = BuildSlotWakeModel(model, type, slot->turns, k, error);
-  if (slot->model == nullptr) return nullptr;
+  core::Result<std::unique_ptr<core::WakeModel>> wake = BuildSlotWakeModel(model, type, slot->turns, k);
+  if (!wake.ok()) return wake.status();
+  slot->model = std::move(wake).value();
   slot->state = slot->model->NewState();
   slot->inputs = slot->model->DefaultInputs();
   return slot;

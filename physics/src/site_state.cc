@@ -17,9 +17,9 @@ std::unique_ptr<SiteState> SiteModel::NewState(core::ParallelFor parallel_for) c
   auto impl = std::make_unique<SiteState::Impl>();
   impl->model = this;
   impl->parallel_for = parallel_for;
-  std::string error;
-  impl->world = World::Create(config_.world, &error);
-  assert(impl->world != nullptr);  // Validated by Create.
+  core::Result<std::unique_ptr<World>> world = World::Create(config_.world);
+  assert(world.ok());  // Validated by Create.
+  impl->world = std::move(world).value();
   if (config_.evaluator == SiteEvaluator::kDirect) {
     impl->wake_evaluator = std::make_unique<core::DirectEvaluator>(parallel_for);
     impl->field_evaluator = std::make_unique<core::DirectEvaluator>(parallel_for);
@@ -35,14 +35,17 @@ std::unique_ptr<SiteState> SiteModel::NewState(core::ParallelFor parallel_for) c
   if (config_.hazard.enabled) {
     core::HazardGridSpec spec = config_.hazard.grid;
     spec.deck_height_m = deck_height_m();
-    impl->grid_model = core::HazardGridModel::Create(spec, config_.hazard.person,
-                                                     config_.hazard.thresholds, &error);
-    assert(impl->grid_model.has_value());  // Validated by Create.
+    core::Result<core::HazardGridModel> grid =
+        core::HazardGridModel::Create(spec, config_.hazard.person, config_.hazard.thresholds);
+    assert(grid.ok());  // Validated by Create.
+    impl->grid_model.emplace(std::move(grid).value());
     impl->grid_state.emplace(*impl->grid_model);
     impl->person_model = impl->grid_model->hazard();
   } else {
-    impl->person_model = core::HazardModel::Create(config_.hazard.person, config_.hazard.thresholds, &error);
-    assert(impl->person_model.has_value());  // Validated by Create.
+    core::Result<core::HazardModel> hazard =
+        core::HazardModel::Create(config_.hazard.person, config_.hazard.thresholds);
+    assert(hazard.ok());  // Validated by Create.
+    impl->person_model.emplace(std::move(hazard).value());
   }
   return std::make_unique<SiteState>(std::move(impl));
 }
@@ -70,9 +73,7 @@ core::Status UpsertObject(const SiteModel& model, SiteState& state, const Object
                                " objects, its limit (limits.max_objects)");
   }
   if (existing.valid()) s.world->RemoveObject(existing);
-  std::string error;
-  if (!s.world->AddObject(spec, &error).valid()) return core::Status::Error(error);
-  return core::Status::Ok();
+  return s.world->AddObject(spec).status();
 }
 
 bool RemoveObject(SiteState& state, std::string_view object_id) {
@@ -150,17 +151,17 @@ core::Status RestoreState(const SiteModel& model, const SiteSnapshot& snapshot, 
     slot->type = type;
     slot->turns = rec.turns;
     slot->release_steps_per_convection_step = rec.release_steps_per_convection_step;
-    std::string error;
-    slot->model = BuildSlotWakeModel(model, *type, rec.turns, rec.release_steps_per_convection_step, &error);
-    if (slot->model == nullptr) return core::Status::Error("restore: wake of '" + rec.aircraft_id + "': " + error);
+    core::Result<std::unique_ptr<core::WakeModel>> wake =
+        BuildSlotWakeModel(model, *type, rec.turns, rec.release_steps_per_convection_step);
+    if (!wake.ok()) return wake.status().WithContext("restore: wake of '" + rec.aircraft_id + "'");
+    slot->model = std::move(wake).value();
     slot->state = std::make_unique<core::WakeState>(*rec.state);
     slot->inputs = rec.inputs;
     slot->fading = rec.fading;
     slot->fade_elapsed_s = rec.fade_elapsed_s;
     wakes.push_back(std::move(slot));
   }
-  std::string error;
-  if (!s.world->RestoreState(d.world, &error)) return core::Status::Error("restore: " + error);
+  if (core::Status r = s.world->RestoreState(d.world); !r.ok()) return r.WithContext("restore");
   s.wakes = std::move(wakes);
   if (s.environment.air_density_kg_m3 != d.environment.air_density_kg_m3) {
     s.world->set_air_density(d.environment.air_density_kg_m3);

@@ -55,15 +55,14 @@ void UpdateWakes(const SiteModel& model, SiteState::Impl& s, const FrameInputs& 
                out);
         continue;
       }
-      std::string error;
-      std::unique_ptr<WakeSlot> slot = NewWakeSlot(model, *model.FindType(a.type_name), a,
-                                                   s.environment.air_density_kg_m3, dt, &error);
-      if (slot == nullptr) {
-        Reject("aircraft", a.aircraft_id, core::Status::Error("cannot start its wake: " + error), out);
+      core::Result<std::unique_ptr<WakeSlot>> slot =
+          NewWakeSlot(model, *model.FindType(a.type_name), a, s.environment.air_density_kg_m3, dt);
+      if (!slot.ok()) {
+        Reject("aircraft", a.aircraft_id, slot.status().WithContext("cannot start its wake"), out);
         continue;
       }
-      live = slot.get();
-      s.wakes.push_back(std::move(slot));
+      live = slot->get();
+      s.wakes.push_back(std::move(slot).value());
     }
     live->seen = true;
     SetSlotInputs(a, s.environment, live);
@@ -254,11 +253,11 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
   const double rho = s.environment.air_density_kg_m3;
   if (s.grid_model && slice.second > 0) {
     const int points = slice.second * s.grid_model->hazard().station_count();
-    const bool ok = core::EvaluateHazardGridCells(*s.grid_model, slice.first, slice.second,
-                                                  s.batch_velocity.middleCols(at, points), rho,
-                                                  &*s.grid_state, nullptr);
-    assert(ok);
-    (void)ok;
+    const core::Status evaluated =
+        core::EvaluateHazardGridCells(*s.grid_model, slice.first, slice.second,
+                                      s.batch_velocity.middleCols(at, points), rho, &*s.grid_state);
+    assert(evaluated.ok());  // The slice, the batch and rho were validated.
+    (void)evaluated;
     at += points;
     out->grid_refreshed = true;
     s.grid_cursor = slice.first + slice.second;
@@ -274,8 +273,10 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
     for (size_t i = 0; i < s.person_inputs.size(); ++i) {
       const PersonInput& p = inputs.personnel[s.person_inputs[i]];
       out->personnel[i].person_id = p.person_id;
-      hazard->EvaluatePerson(s.batch_velocity.middleCols(at, pp), rho, p.heading_rad,
-                             &out->personnel[i].hazard, nullptr);
+      const core::Status evaluated = hazard->EvaluatePerson(s.batch_velocity.middleCols(at, pp), rho,
+                                                            p.heading_rad, &out->personnel[i].hazard);
+      assert(evaluated.ok());  // The batch, rho and the heading were validated.
+      (void)evaluated;
       at += pp;
     }
   }

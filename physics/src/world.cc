@@ -156,14 +156,12 @@ Eigen::Vector3d HookPosition(const core::AircraftType& type, const Eigen::Vector
 World::World(std::unique_ptr<WorldImpl> impl) : impl_(std::move(impl)) {}
 World::~World() = default;
 
-std::unique_ptr<World> World::Create(const WorldParams& params, std::string* error) {
-  if (!ValidateWorldParams(params, error)) return nullptr;
+core::Result<std::unique_ptr<World>> World::Create(const WorldParams& params) {
+  if (core::Status s = ValidateWorldParams(params); !s.ok()) return s;
   return std::unique_ptr<World>(new World(std::make_unique<WorldImpl>(params)));
 }
 
-ObjectHandle World::AddObject(const ObjectSpec& spec, std::string* error) {
-  return impl_->Add(spec, error);
-}
+core::Result<ObjectHandle> World::AddObject(const ObjectSpec& spec) { return impl_->Add(spec); }
 bool World::RemoveObject(ObjectHandle handle) { return impl_->Remove(handle); }
 ObjectHandle World::Find(std::string_view object_id) const { return impl_->Find(object_id); }
 void World::Handles(std::vector<ObjectHandle>* out) const {
@@ -205,9 +203,7 @@ void World::DrainEvents(std::vector<PhysicsEvent>* out) {
   impl_->events_.clear();
 }
 void World::SaveState(WorldSnapshot* snapshot) const { impl_->Save(snapshot); }
-bool World::RestoreState(const WorldSnapshot& snapshot, std::string* error) {
-  return impl_->Restore(snapshot, error);
-}
+core::Status World::RestoreState(const WorldSnapshot& snapshot) { return impl_->Restore(snapshot); }
 double World::time_s() const { return impl_->time_s_; }
 long long World::frames() const { return impl_->frames_; }
 int World::control_point_count() const { return impl_->point_count_; }

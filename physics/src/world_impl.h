@@ -100,7 +100,7 @@ class WorldImpl {
   ~WorldImpl();
 
   // object_slots.cc
-  ObjectHandle Add(const ObjectSpec& spec, std::string* error);
+  core::Result<ObjectHandle> Add(const ObjectSpec& spec);
   bool Remove(ObjectHandle h);
   Object* Get(ObjectHandle h) {
     if (!h.valid() || h.index >= objects_.size()) return nullptr;
@@ -124,7 +124,7 @@ class WorldImpl {
   void CableNodes(const Object& o, Eigen::Matrix3Xd* nodes) const;
   // world_snapshot.cc
   void Save(WorldSnapshot* s) const;
-  bool Restore(const WorldSnapshot& s, std::string* error);
+  core::Status Restore(const WorldSnapshot& s);
   // rigid_body.cc
   void SetAirDensity(double rho);
 

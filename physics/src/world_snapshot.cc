@@ -38,15 +38,12 @@ void WorldImpl::Save(WorldSnapshot* s) const {
   }
 }
 
-bool WorldImpl::Restore(const WorldSnapshot& s, std::string* error) {
+core::Status WorldImpl::Restore(const WorldSnapshot& s) {
   bool same = s.generations.size() == objects_.size();
   for (size_t i = 0; same && i < objects_.size(); ++i) {
     same = s.generations[i] == (objects_[i].live ? objects_[i].generation : 0);
   }
-  if (!same) {
-    if (error != nullptr) *error = "snapshot was saved with a different object set";
-    return false;
-  }
+  if (!same) return core::Status::Error("snapshot was saved with a different object set");
   EnsureOdeForThisThread();
   size_t k = 0;
   const std::vector<double>& d = s.data;
@@ -78,7 +75,7 @@ bool WorldImpl::Restore(const WorldSnapshot& s, std::string* error) {
   }
   time_s_ = s.time_s;
   frames_ = s.frames;
-  return true;
+  return core::Status::Ok();
 }
 
 }  // namespace rw::physics

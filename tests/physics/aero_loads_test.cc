@@ -11,6 +11,7 @@
 #include "rw/core/flow_field.h"
 #include "rw/physics/world.h"
 #include "test_flows.h"
+#include "test_world.h"
 
 namespace rw::physics {
 namespace {
@@ -26,10 +27,7 @@ std::unique_ptr<World> MakeWorld(double gravity) {
   WorldParams p;
   p.gravity_m_s2 = gravity;
   p.ground.deck_height_m = -1000.0;  // Out of the way.
-  std::string err;
-  auto w = World::Create(p, &err);
-  EXPECT_NE(w, nullptr) << err;
-  return w;
+  return testing::MakeWorld(p);
 }
 
 // C_D A of a sphere (m^2) under the panel model, by direct quadrature of the
@@ -74,9 +72,8 @@ TEST(AeroLoads, SphereApproachesTheWindWithItsDragTimeConstant) {
   s.dimensions = {r, 0, 0};
   s.mass_kg = tau * kRho * cda * u / 2.0 - kCa * kRho * 4.0 / 3.0 * kPi * r * r * r;
   s.initial_position = {0, 0, 10};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   core::UniformFlow wind({u, 0, 0});
   ObjectPose pose;
   for (double t_check : {1.0 * tau, 3.0 * tau}) {
@@ -116,9 +113,8 @@ TEST(AeroLoads, FallingBoxReachesTerminalVelocity) {
   s.dimensions = {a, a, a};
   s.mass_kg = m;
   s.initial_position = {0, 0, 0};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   core::UniformFlow still({0, 0, 0});
   ObjectPose pose;
   // Quadratic drag from rest: v(t) = Vt tanh(g_start t / Vt).
@@ -150,7 +146,6 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   auto world = MakeWorld(g);
   const double a = 0.5, volume = a * a * a;
   const double r = 0.3, sphere_volume = 4.0 / 3.0 * kPi * r * r * r;
-  std::string err;
   ObjectSpec floating;
   floating.object_id = "floating";
   floating.dimensions = {a, a, a};
@@ -179,12 +174,12 @@ TEST(AeroLoads, BuoyancyIsTheWeightOfTheDisplacedAir) {
   pill.shape = ShapeKind::kCapsule;
   pill.mass_kg = kRho * (kPi * 0.04 * 0.6 + 4.0 / 3.0 * kPi * 0.008);
   pill.initial_position = {0, -10, 0};
-  const ObjectHandle hf = world->AddObject(floating, &err);
-  const ObjectHandle hs = world->AddObject(sinking, &err);
-  const ObjectHandle hb = world->AddObject(ball, &err);
-  const ObjectHandle hd = world->AddObject(drum, &err);
-  const ObjectHandle hp = world->AddObject(pill, &err);
-  ASSERT_TRUE(hf.valid() && hs.valid() && hb.valid() && hd.valid() && hp.valid()) << err;
+  const ObjectHandle hf = testing::AddOrFail(*world, floating);
+  const ObjectHandle hs = testing::AddOrFail(*world, sinking);
+  const ObjectHandle hb = testing::AddOrFail(*world, ball);
+  const ObjectHandle hd = testing::AddOrFail(*world, drum);
+  const ObjectHandle hp = testing::AddOrFail(*world, pill);
+  ASSERT_TRUE(hf.valid() && hs.valid() && hb.valid() && hd.valid() && hp.valid());
   core::UniformFlow still({0, 0, 0});
   world->Step(still, kFrame);
   ObjectPose p;
@@ -215,11 +210,9 @@ Eigen::Vector3d VelocityAfterOneFrame(const ObjectSpec& s, core::FlowField& flow
   p.gravity_m_s2 = 0.0;
   p.ground.deck_height_m = deck_height;
   p.pressure_gradient_force = pressure_gradient;
-  std::string err;
-  auto world = World::Create(p, &err);
-  EXPECT_NE(world, nullptr) << err;
-  const ObjectHandle h = world->AddObject(s, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  auto world = testing::MakeWorld(p);
+  const ObjectHandle h = testing::AddOrFail(*world, s);
+  EXPECT_TRUE(h.valid());
   world->Step(flow, kFrame);
   ObjectPose pose;
   world->Pose(h, &pose);
@@ -238,15 +231,13 @@ TEST(AeroLoads, NeutrallyBuoyantBodyFollowsAcceleratingAir) {
     WorldParams p;
     p.ground.deck_height_m = -1000.0;
     p.pressure_gradient_force = pressure_gradient;
-    std::string err;
-    auto world = World::Create(p, &err);
-    EXPECT_NE(world, nullptr) << err;
+    auto world = testing::MakeWorld(p);
     ObjectSpec s;
     s.object_id = "box";
     s.dimensions = {edge, edge, edge};
     s.mass_kg = kRho * volume;
-    const ObjectHandle h = world->AddObject(s, &err);
-    EXPECT_TRUE(h.valid()) << err;
+    const ObjectHandle h = testing::AddOrFail(*world, s);
+    EXPECT_TRUE(h.valid());
     core::UniformFlow air({0, 0, 0});
     while (world->time_s() + 0.5 * kFrame < seconds) {
       air.set_velocity({a * world->time_s(), 0, 0});
@@ -340,17 +331,15 @@ TEST(AeroLoads, PressureGradientOnAMovingBodyIsTheAirsAcceleration) {
     p.ground.deck_height_m = -1000.0;
     p.flow_every_substep = every_substep;
     p.pressure_gradient_force = pressure_gradient;
-    std::string err;
-    auto world = World::Create(p, &err);
-    EXPECT_NE(world, nullptr) << err;
+    auto world = testing::MakeWorld(p);
     ObjectSpec s;
     s.object_id = "ball";
     s.shape = ShapeKind::kSphere;
     s.dimensions = {r, 0, 0};
     s.mass_kg = m;
     s.initial_position = {3.0, 0.0, 2.0};
-    const ObjectHandle h = world->AddObject(s, &err);
-    EXPECT_TRUE(h.valid()) << err;
+    const ObjectHandle h = testing::AddOrFail(*world, s);
+    EXPECT_TRUE(h.valid());
     Stagnation flow;
     ObjectPose pose;
     for (int f = 0; f < frames; ++f) {
@@ -437,9 +426,8 @@ TEST(AeroLoads, ShearFlowGivesTheAnalyticMoment) {
   s.dimensions = {a, a, a};
   s.mass_kg = m;
   s.initial_position = {0, 0, z0};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   testing::ShearFlow shear(k);
   world->Step(shear, kFrame);
   ObjectPose pose;
@@ -478,9 +466,8 @@ TEST(AeroLoads, ReferenceAreaScalesTheLoads) {
     s.dimensions = {0.4, 0.4, 0.4};
     s.mass_kg = 5.0;
     s.aero.reference_area_m2 = i == 0 ? 0.0 : 2.0 * 0.16;
-    std::string err;
-    ObjectHandle h = world->AddObject(s, &err);
-    ASSERT_TRUE(h.valid()) << err;
+    ObjectHandle h = testing::AddOrFail(*world, s);
+    ASSERT_TRUE(h.valid());
     core::UniformFlow still({0, 0, 0});
     for (int f = 0; f < 200; ++f) world->Step(still, kFrame);  // 11.6 s >> 5 Vt / g.
     ObjectPose pose;
@@ -510,9 +497,8 @@ TEST(AeroLoads, TabulatedCoefficients) {
   s.aero.table = table;
   s.aero.reference_area_m2 = 0.2;
   s.initial_position = {0, 0, 5};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   const double u = 20.0;
   core::UniformFlow wind({u, 0, 0});
   world->Step(wind, kFrame);
@@ -528,19 +514,18 @@ TEST(AeroLoads, TabulatedCoefficients) {
 
 TEST(AeroLoads, OneFlowBatchPerFrameForAllControlPoints) {
   auto world = MakeWorld(0.0);
-  std::string err;
   for (int i = 0; i < 3; ++i) {
     ObjectSpec s;
     s.object_id = "box" + std::to_string(i);
     s.initial_position = {3.0 * i, 0, 5};
-    ASSERT_TRUE(world->AddObject(s, &err).valid()) << err;
+    ASSERT_TRUE(testing::AddOrFail(*world, s).valid());
   }
   ObjectSpec c;
   c.object_id = "cable";
   c.shape = ShapeKind::kCable;
   c.dimensions = {0.01, 0, 3.0};
   c.initial_position = {-5, 0, 10};
-  ASSERT_TRUE(world->AddObject(c, &err).valid()) << err;
+  ASSERT_TRUE(testing::AddOrFail(*world, c).valid());
   testing::CountingFlow flow({1, 0, 0});
   world->Step(flow, kFrame);
   EXPECT_EQ(flow.calls, 1);
@@ -566,9 +551,8 @@ TEST(AeroLoads, CylinderInCrossFlow) {
   s.mass_kg = m;
   s.initial_position = {0, 0, 5};
   s.initial_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()));
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   core::UniformFlow wind({u, 0, 0});
   world->Step(wind, kFrame);
   ObjectPose pose;
@@ -597,15 +581,14 @@ TEST(AeroLoads, CapsuleFallsAndFlowCanBeSampledEverySubstep) {
   WorldParams p;
   p.flow_every_substep = true;
   p.ground.deck_height_m = -1000.0;
-  std::string err;
-  auto world = World::Create(p, &err);
-  ASSERT_NE(world, nullptr) << err;
+  auto world = testing::MakeWorld(p);
+  ASSERT_NE(world, nullptr);
   ObjectSpec s;
   s.object_id = "pill";
   s.shape = ShapeKind::kCapsule;
   s.dimensions = {0.2, 0, 1.0};
   s.initial_position = {0, 0, 0};
-  ASSERT_TRUE(world->AddObject(s, &err).valid()) << err;
+  ASSERT_TRUE(testing::AddOrFail(*world, s).valid());
   testing::CountingFlow flow({0, 0, 0});
   world->Step(flow, kFrame);
   EXPECT_EQ(flow.calls, p.substeps_per_frame);

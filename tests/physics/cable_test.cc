@@ -13,6 +13,7 @@
 #include "rw/core/flow_field.h"
 #include "rw/physics/world.h"
 #include "support/fit.h"
+#include "test_world.h"
 
 namespace rw::physics {
 namespace {
@@ -24,10 +25,7 @@ constexpr double kLength = 3.048;       // 10 ft.
 
 std::unique_ptr<World> MakeWorld() {
   WorldParams p;
-  std::string err;
-  auto w = World::Create(p, &err);
-  EXPECT_NE(w, nullptr) << err;
-  return w;
+  return testing::MakeWorld(p);
 }
 
 ObjectSpec Cable(double tilt_rad) {
@@ -89,9 +87,8 @@ double MeasuredFirstModeCoefficient(int links, double tilt_rad) {
   world->SetHook("hook", hook, Eigen::Vector3d::Zero());
   ObjectSpec c = Cable(tilt_rad);
   c.cable_segments = links;
-  std::string err;
-  ObjectHandle h = world->AddObject(c, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, c);
+  EXPECT_TRUE(h.valid());
   if (!h.valid()) return 0.0;
   core::UniformFlow still({0, 0, 0});
   Eigen::Matrix3Xd nodes;
@@ -167,20 +164,19 @@ TEST(Cable, AHookAtOrBelowTheSurfaceIsRejected) {
   // hook; the world takes no object and goes on.
   auto world = MakeWorld();
   world->SetHook("hook", {0, 0, 0.004}, Eigen::Vector3d::Zero());  // Below the 5 mm radius.
-  std::string err;
-  EXPECT_FALSE(world->AddObject(Cable(0.0), &err).valid());
-  EXPECT_NE(err.find("hook 'hook'"), std::string::npos) << err;
-  EXPECT_NE(err.find("not above the landing surface"), std::string::npos) << err;
+  const core::Result<ObjectHandle> low = world->AddObject(Cable(0.0));
+  EXPECT_FALSE(low.ok());
+  EXPECT_NE(low.message().find("hook 'hook'"), std::string::npos) << low.message();
+  EXPECT_NE(low.message().find("not above the landing surface"), std::string::npos) << low.message();
   world->SetHook("hook", {0, 0, 1.0}, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(world->AddObject(Cable(0.0), &err).valid()) << err;
+  EXPECT_TRUE(testing::AddOrFail(*world, Cable(0.0)).valid());
 }
 
 TEST(Cable, HangsStraightDownAndFollowsTheHook) {
   auto world = MakeWorld();
   world->SetHook("hook", {0, 0, 10}, Eigen::Vector3d::Zero());
-  std::string err;
-  ObjectHandle h = world->AddObject(Cable(0.0), &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, Cable(0.0));
+  ASSERT_TRUE(h.valid());
   core::UniformFlow still({0, 0, 0});
   Eigen::Matrix3Xd nodes;
   ASSERT_TRUE(world->CableNodes(h, &nodes));
@@ -222,9 +218,8 @@ TEST(Cable, CrossFlowDragDeflectsTheCable) {
   c.dimensions = {0.02, 0, kLength};
   c.mass_kg = 0.5;
   c.aero.cd0 = 0.0;  // Pure cross-flow drag for a clean analytic angle.
-  std::string err;
-  ObjectHandle h = world->AddObject(c, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, c);
+  ASSERT_TRUE(h.valid());
   const double u = 8.0;
   core::UniformFlow wind({u, 0, 0});
   // The pendulum is lightly damped by its own drag: 40 s settles it.
@@ -257,9 +252,8 @@ TEST(Cable, LongerThanTheHookIsHighItLiesOnTheGround) {
   auto world = MakeWorld();
   const Eigen::Vector3d hook(0, 0, 1.0);
   world->SetHook("hook", hook, Eigen::Vector3d::Zero());
-  std::string err;
-  ObjectHandle h = world->AddObject(Cable(0.0), &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, Cable(0.0));
+  ASSERT_TRUE(h.valid());
   Eigen::Matrix3Xd start, nodes;
   ASSERT_TRUE(world->CableNodes(h, &start));
   const double radius = 0.005, l = kLength / 20;
@@ -301,9 +295,8 @@ double LyingCableDrift(double v, double mu, double seconds) {
   c.mass_kg = 0.5;
   c.friction = mu;
   c.initial_position = {0, 0, 0.01};  // Axis one radius above the ground.
-  std::string err;
-  ObjectHandle h = world->AddObject(c, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, c);
+  EXPECT_TRUE(h.valid());
   core::UniformFlow wind({0, v, 0});
   Eigen::Matrix3Xd nodes;
   double lowest = 1.0;

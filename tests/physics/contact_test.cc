@@ -13,6 +13,7 @@
 #include "rw/core/aero_coefficients.h"
 #include "rw/core/flow_field.h"
 #include "rw/physics/world.h"
+#include "test_world.h"
 
 namespace rw::physics {
 namespace {
@@ -25,10 +26,7 @@ std::unique_ptr<World> MakeWorld(const GroundParams& ground = {}, bool pressure_
   WorldParams p;
   p.ground = ground;
   p.pressure_gradient_force = pressure_gradient;
-  std::string err;
-  auto w = World::Create(p, &err);
-  EXPECT_NE(w, nullptr) << err;
-  return w;
+  return testing::MakeWorld(p);
 }
 
 void RunFor(World* world, core::FlowField& flow, double seconds) {
@@ -103,9 +101,8 @@ SlideResult SlideAt(double wind_factor) {
   s.friction = mu;
   s.restitution = 0.0;
   s.initial_position = {0, 0, a / 2};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  EXPECT_TRUE(h.valid());
   core::NewtonianBlendModel model;
   const double weight = (m - kRho * a * a * a) * kG;
   const double u_slide = std::sqrt(
@@ -166,9 +163,8 @@ double TipAt(double wind_factor, double seconds) {
   s.friction = 1.0;  // Slide needs D > m g; tipping needs only D ~ m g w / h.
   s.restitution = 0.0;
   s.initial_position = {0, 0, h / 2};
-  std::string err;
-  ObjectHandle handle = world->AddObject(s, &err);
-  EXPECT_TRUE(handle.valid()) << err;
+  ObjectHandle handle = testing::AddOrFail(*world, s);
+  EXPECT_TRUE(handle.valid());
   core::NewtonianBlendModel model;
   const double moment_per_q = model.k2 * d * h * h / 2 + 2 * model.cd0 * w * h * h / 2 +
                               model.cd0 * w * d * h;
@@ -219,9 +215,8 @@ TEST(Contact, RoofSuctionLiftOfAFlatBoxOnTheGround) {
   // relative wind's q by < 0.03 %: 0.1 % more either side.
   WorldParams params;
   params.gravity_m_s2 = 0.0;
-  std::string err;
-  auto world = World::Create(params, &err);
-  ASSERT_NE(world, nullptr) << err;
+  auto world = testing::MakeWorld(params);
+  ASSERT_NE(world, nullptr);
   const double m = 1000.0, u = 20.0, q = 0.5 * kRho * u * u;
   ObjectSpec s;
   s.object_id = "flat";
@@ -230,8 +225,8 @@ TEST(Contact, RoofSuctionLiftOfAFlatBoxOnTheGround) {
   s.friction = 0.0;
   s.restitution = 0.0;
   s.initial_position = {0, 0, kFlatH / 2 + 0.0005};
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   core::UniformFlow wind({u, 0, 0});
   world->Step(wind, kFrame);
   ObjectPose p;
@@ -256,8 +251,8 @@ TEST(Contact, RoofSuctionLiftOfAFlatBoxOnTheGround) {
   ObjectSpec s2 = s;
   s2.object_id = "aloft";
   s2.initial_position = {0, 10, 5};
-  ObjectHandle h2 = world->AddObject(s2, &err);
-  ASSERT_TRUE(h2.valid()) << err;
+  ObjectHandle h2 = testing::AddOrFail(*world, s2);
+  ASSERT_TRUE(h2.valid());
   world->Step(wind, kFrame);
   world->Pose(h2, &p);
   EXPECT_LT(std::abs(p.velocity.z() * m / kFrame), 1e-9 * lift);
@@ -283,9 +278,8 @@ double FlatBoxRiseAt(double wind_factor, double* u_off) {
   s.friction = 3.0;  // Keeps it from sliding below lift-off (drag 0.21 q vs mu (m g - L)).
   s.restitution = 0.0;
   s.initial_position = {0, 0, kFlatH / 2};
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  EXPECT_TRUE(h.valid());
   const core::NewtonianBlendModel model;
   const double cp = model.cp_separated;
   const double weight = (m - kRho * kFlatA * kFlatB * kFlatH) * kG;
@@ -344,9 +338,8 @@ TEST(Contact, RestIsReportedAndABodyWakesWhenTheFlowChanges) {
   s.mass_kg = 10.0;
   s.friction = 0.5;
   s.initial_position = {0, 0, 0.35};  // Dropped from 0.1 m.
-  std::string err;
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   core::UniformFlow wind({0, 0, 0});
   ObjectPose p;
   world->Step(wind, kFrame);
@@ -391,7 +384,6 @@ TEST(Contact, ObjectsFallOffTheEdgeOfAFiniteDeck) {
   g.deck_thickness_m = 1.0;
   g.lower_ground_height_m = 0.0;
   auto world = MakeWorld(g);
-  std::string err;
   ObjectSpec on;
   on.object_id = "on_deck";
   on.shape = ShapeKind::kSphere;
@@ -401,9 +393,9 @@ TEST(Contact, ObjectsFallOffTheEdgeOfAFiniteDeck) {
   ObjectSpec off = on;
   off.object_id = "off_deck";
   off.initial_position = {7.0, 0, 5.5};  // Beyond the 5 m half-width.
-  ObjectHandle h_on = world->AddObject(on, &err);
-  ObjectHandle h_off = world->AddObject(off, &err);
-  ASSERT_TRUE(h_on.valid() && h_off.valid()) << err;
+  ObjectHandle h_on = testing::AddOrFail(*world, on);
+  ObjectHandle h_off = testing::AddOrFail(*world, off);
+  ASSERT_TRUE(h_on.valid() && h_off.valid());
   core::UniformFlow still({0, 0, 0});
   RunFor(world.get(), still, 3.0);
   ObjectPose p_on, p_off;
@@ -421,7 +413,6 @@ TEST(Contact, ObjectsFallOffTheEdgeOfAFiniteDeck) {
 
 TEST(Contact, BoxesStackAndCollide) {
   auto world = MakeWorld();
-  std::string err;
   ObjectSpec low;
   low.object_id = "low";
   low.dimensions = {1, 1, 0.5};
@@ -432,9 +423,9 @@ TEST(Contact, BoxesStackAndCollide) {
   high.object_id = "high";
   high.mass_kg = 10;
   high.initial_position = {0, 0, 1.0};
-  ObjectHandle hl = world->AddObject(low, &err);
-  ObjectHandle hh = world->AddObject(high, &err);
-  ASSERT_TRUE(hl.valid() && hh.valid()) << err;
+  ObjectHandle hl = testing::AddOrFail(*world, low);
+  ObjectHandle hh = testing::AddOrFail(*world, high);
+  ASSERT_TRUE(hl.valid() && hh.valid());
   core::UniformFlow still({0, 0, 0});
   RunFor(world.get(), still, 3.0);
   ObjectPose p;
@@ -470,9 +461,8 @@ TEST(Contact, RestitutionSetsTheReboundHeight) {
     s.aero.k1 = s.aero.k2 = s.aero.cd0 = 0.0;
     const double h = 1.0;
     s.initial_position = {0, 0, 0.1 + h};
-    std::string err;
-    ObjectHandle handle = world->AddObject(s, &err);
-    ASSERT_TRUE(handle.valid()) << err;
+    ObjectHandle handle = testing::AddOrFail(*world, s);
+    ASSERT_TRUE(handle.valid());
     core::UniformFlow still({0, 0, 0});
     ObjectPose p;
     bool bounced = false;

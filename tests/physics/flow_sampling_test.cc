@@ -23,14 +23,13 @@ using testing::MakeWorld;
 
 TEST(FlowSampling, NonFiniteAirIsReportedAndIgnored) {
   auto world = MakeWorld();
-  std::string err;
   ObjectSpec s;
   s.object_id = "ball";
   s.shape = ShapeKind::kSphere;
   s.dimensions = {0.2, 0, 0};
   s.initial_position = {5, 0, 10};
-  ObjectHandle h = world->AddObject(s, &err);
-  ASSERT_TRUE(h.valid()) << err;
+  ObjectHandle h = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(h.valid());
   testing::RegionFlow flow(0.0, Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0));
   for (int f = 0; f < 5; ++f) world->Step(flow, kFrame);
   std::vector<PhysicsEvent> events;
@@ -61,17 +60,16 @@ TEST(FlowSampling, AddingAndRemovingAnObjectLeavesAnotherBodysMotion) {
   testing::GustFlow flow(4.0, 0.5, 1.0);
   auto run = [&](bool with_other) {
     auto w = MakeWorld();
-    std::string err;
     ObjectSpec s = Box("box", {0, 0, 0.5});
     s.dimensions = {0.3, 0.6, 0.9};  // 0.2 kg of air on a 1 kg box: Du/Dt matters.
     s.mass_kg = 1.0;
-    const ObjectHandle h = w->AddObject(s, &err);
-    EXPECT_TRUE(h.valid()) << err;
+    const ObjectHandle h = testing::AddOrFail(*w, s);
+    EXPECT_TRUE(h.valid());
     ObjectHandle other;
     for (int f = 0; f < 30; ++f) {
       if (with_other && f == 10) {
-        other = w->AddObject(Box("other", {20, 0, 0.5}), &err);
-        EXPECT_TRUE(other.valid()) << err;
+        other = testing::AddOrFail(*w, Box("other", {20, 0, 0.5}));
+        EXPECT_TRUE(other.valid());
       }
       if (with_other && f == 20) {
         EXPECT_TRUE(w->RemoveObject(other));

@@ -20,16 +20,15 @@ TEST(Guards, ExplodingBodyIsResetThenRemovedWithEvents) {
   WorldParams params;
   params.max_consecutive_resets = 3;
   auto world = MakeWorld(params);
-  std::string err;
-  ObjectHandle calm = world->AddObject(Box("calm", {-5, 0, 0.25}), &err);
+  ObjectHandle calm = testing::AddOrFail(*world, Box("calm", {-5, 0, 0.25}));
   ObjectSpec s;
   s.object_id = "victim";
   s.shape = ShapeKind::kSphere;
   s.dimensions = {0.3, 0, 0};
   s.mass_kg = 0.01;
   s.initial_position = {5, 0, 2};
-  ObjectHandle victim = world->AddObject(s, &err);
-  ASSERT_TRUE(calm.valid() && victim.valid()) << err;
+  ObjectHandle victim = testing::AddOrFail(*world, s);
+  ASSERT_TRUE(calm.valid() && victim.valid());
   // 1e5 m/s of "air" at x > 0: far above any physical speed bound.
   testing::RegionFlow flow(0.0, Eigen::Vector3d(1e5, 0, 0));
   std::vector<PhysicsEvent> events;

@@ -37,10 +37,9 @@ TEST(RigidBody, AirDensitySetsTheAddedMassOfBodiesOldAndNew) {
   testing::RegionFlow flow(0.0, Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0));
   for (bool before : {true, false}) {
     auto world = MakeWorld(params);
-    std::string err;
     if (before) world->set_air_density(rho);
-    ObjectHandle h = world->AddObject(s, &err);
-    ASSERT_TRUE(h.valid()) << err;
+    ObjectHandle h = testing::AddOrFail(*world, s);
+    ASSERT_TRUE(h.valid());
     if (!before) world->set_air_density(rho);
     for (int f = 0; f < 3; ++f) world->Step(flow, kFrame);
     ObjectPose p;

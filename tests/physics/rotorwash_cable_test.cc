@@ -69,9 +69,9 @@ CableRun RunCable(const CableCase& k) {
   wp.azimuth_step_rad = k.azimuth_step_deg * kPi / 180.0;
   const double vh = core::HoverInducedVelocity(type.default_gross_weight_n, 8.18, 1.225);
   wp.turns = core::TurnsToReach(type.rotors[0], wp, k.hub_m, vh, k.reach_m);
-  std::string err;
-  auto model = core::WakeModel::Create({type}, wp, &err);
-  EXPECT_NE(model, nullptr) << err;
+  auto created = core::WakeModel::Create({type}, wp);
+  EXPECT_TRUE(created.ok()) << created.message();
+  auto model = std::move(created).value();
   auto state = model->NewState();
   core::MultipoleOptions mo;
   mo.parallel_for = test::ThreadedFor(2);
@@ -87,7 +87,7 @@ CableRun RunCable(const CableCase& k) {
     const int warmup = static_cast<int>(std::ceil(wp.turns * 2 * kPi / 27.0 / dt)) + 1;
     for (int f = 0; f < warmup; ++f) core::StepWake(*model, in, *state, evaluator, dt);
   }
-  auto world = World::Create(WorldParams{}, &err);
+  auto world = World::Create(WorldParams{}).value();
   const Eigen::Vector3d hook =
       HookPosition(type, in.aircraft[0].position, in.aircraft[0].orientation);
   world->SetHook("heli", hook, Eigen::Vector3d::Zero());
@@ -97,8 +97,9 @@ CableRun RunCable(const CableCase& k) {
   c.dimensions = {0.0127, 0, k.length_m};
   c.mass_kg = 2.0 * k.length_m / 3.048;
   c.attached_to = "heli";
-  ObjectHandle h = world->AddObject(c, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  const core::Result<ObjectHandle> added = world->AddObject(c);
+  EXPECT_TRUE(added.ok()) << added.message();
+  const ObjectHandle h = added.ok() ? *added : ObjectHandle{};
   const int frames = static_cast<int>(k.seconds / dt);
   const int skip = frames / 5;
   std::vector<Eigen::Vector2d> offsets;

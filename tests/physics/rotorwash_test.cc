@@ -75,9 +75,9 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
   core::WakeParams wp;
   const double vh = core::HoverInducedVelocity(type.default_gross_weight_n, 8.18, 1.225);
   wp.turns = core::TurnsToReach(type.rotors[0], wp, hub, vh, reach);
-  std::string err;
-  auto model = core::WakeModel::Create({type}, wp, &err);
-  EXPECT_NE(model, nullptr) << err;
+  auto created = core::WakeModel::Create({type}, wp);
+  EXPECT_TRUE(created.ok()) << created.message();
+  auto model = std::move(created).value();
   auto state = model->NewState();
   core::MultipoleOptions mo;
   mo.parallel_for = test::ThreadedFor(2);
@@ -89,7 +89,7 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
   // Grow the wake to its full length before the boxes feel it.
   const int warmup = static_cast<int>(std::ceil(wp.turns * 2 * kPi / 27.0 / dt)) + 1;
   for (int f = 0; f < warmup; ++f) core::StepWake(*model, in, *state, evaluator, dt);
-  auto world = World::Create(WorldParams{}, &err);
+  auto world = World::Create(WorldParams{}).value();
   std::vector<ObjectHandle> handles;
   for (size_t i = 0; i < masses.size(); ++i) {
     ObjectSpec s;
@@ -101,8 +101,9 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
     const double bearing = 2 * kPi * i / masses.size();
     s.initial_position = {spot * std::cos(bearing), spot * std::sin(bearing), 0.4572};
     s.initial_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(bearing, Eigen::Vector3d::UnitZ()));
-    handles.push_back(world->AddObject(s, &err));
-    EXPECT_TRUE(handles.back().valid()) << err;
+    const core::Result<ObjectHandle> added = world->AddObject(s);
+    EXPECT_TRUE(added.ok()) << added.message();
+    handles.push_back(added.ok() ? *added : ObjectHandle{});
   }
   std::vector<Outcome> out(masses.size());
   std::vector<double> prev_vz(masses.size(), 0.0);

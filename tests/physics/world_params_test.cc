@@ -10,34 +10,40 @@ namespace rw::physics {
 namespace {
 
 TEST(WorldParams, RejectsBadParametersNamingTheField) {
+  // Returns the message of a failed World::Create (a success fails the test).
+  auto error_of = [](const WorldParams& params) {
+    const auto world = World::Create(params);
+    EXPECT_FALSE(world.ok());
+    return world.message();
+  };
   std::string err;
   WorldParams p;
   p.substeps_per_frame = 0;
-  EXPECT_EQ(World::Create(p, &err), nullptr);
+  err = error_of(p);
   EXPECT_NE(err.find("substeps_per_frame"), std::string::npos) << err;
   p = WorldParams{};
   p.erp = 1.5;
-  EXPECT_EQ(World::Create(p, &err), nullptr);
+  err = error_of(p);
   EXPECT_NE(err.find("erp"), std::string::npos) << err;
   p = WorldParams{};
   p.air_density_kg_m3 = std::nan("");
-  EXPECT_EQ(World::Create(p, &err), nullptr);
+  err = error_of(p);
   EXPECT_NE(err.find("air_density"), std::string::npos) << err;
   p = WorldParams{};
   p.ground_shield_gap_m = 0.0;
-  EXPECT_EQ(World::Create(p, &err), nullptr);
+  err = error_of(p);
   EXPECT_NE(err.find("ground_shield_gap_m"), std::string::npos) << err;
   for (double ca : {-0.1, 5.5}) {
     p = WorldParams{};
     p.added_mass_coefficient = ca;
-    EXPECT_EQ(World::Create(p, &err), nullptr);
+    err = error_of(p);
     EXPECT_NE(err.find("added_mass_coefficient"), std::string::npos) << err;
   }
   p = WorldParams{};
   p.ground.finite_deck = true;
   p.ground.deck_height_m = 1.0;
   p.ground.lower_ground_height_m = 0.5;  // Inside the 1 m thick deck.
-  EXPECT_EQ(World::Create(p, &err), nullptr);
+  err = error_of(p);
   EXPECT_NE(err.find("lower_ground_height_m"), std::string::npos) << err;
 }
 

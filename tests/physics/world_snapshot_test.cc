@@ -22,9 +22,8 @@ using testing::MakeWorld;
 
 TEST(WorldSnapshot, SnapshotRestoreReplaysBitIdentically) {
   auto world = MakeWorld();
-  std::string err;
   for (int i = 0; i < 3; ++i) {
-    ASSERT_TRUE(world->AddObject(Box("box" + std::to_string(i), {0.1 * i, 0, 0.4 + 0.7 * i}), &err).valid());
+    ASSERT_TRUE(testing::AddOrFail(*world, Box("box" + std::to_string(i), {0.1 * i, 0, 0.4 + 0.7 * i})).valid());
   }
   testing::ShearFlow flow(3.0);
   for (int f = 0; f < 10; ++f) world->Step(flow, kFrame);
@@ -46,7 +45,8 @@ TEST(WorldSnapshot, SnapshotRestoreReplaysBitIdentically) {
   const std::vector<double> uninterrupted = collect();
   std::vector<double> replay[2];
   for (int r = 0; r < 2; ++r) {
-    ASSERT_TRUE(world->RestoreState(snap, &err)) << err;
+    const core::Status restored = world->RestoreState(snap);
+    ASSERT_TRUE(restored.ok()) << restored.message();
     EXPECT_EQ(world->frames(), 10);
     for (int f = 0; f < 30; ++f) world->Step(flow, kFrame);
     replay[r] = collect();
@@ -62,9 +62,10 @@ TEST(WorldSnapshot, SnapshotRestoreReplaysBitIdentically) {
     EXPECT_NEAR(replay[0][i], uninterrupted[i], 1e-9) << i;
   }
   // A snapshot of another object set is refused.
-  world->AddObject(Box("extra", {5, 5, 1}), &err);
-  EXPECT_FALSE(world->RestoreState(snap, &err));
-  EXPECT_NE(err.find("different object set"), std::string::npos);
+  ASSERT_TRUE(testing::AddOrFail(*world, Box("extra", {5, 5, 1})).valid());
+  const core::Status refused = world->RestoreState(snap);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("different object set"), std::string::npos);
 }
 
 // The pressure-gradient force differences the air at each body's centre
@@ -80,12 +81,11 @@ TEST(WorldSnapshot, SnapshotCarriesThePressureGradientState) {
     WorldParams p;
     p.pressure_gradient_force = pressure_gradient;
     auto w = MakeWorld(p);
-    std::string err;
     for (int i = 0; i < 3; ++i) {
       ObjectSpec s = Box("box" + std::to_string(i), {1.5 * i, 0, 0.5 + 0.8 * i});
       s.dimensions = {0.3, 0.6, 0.9};  // 0.16 m^3: 0.2 kg of air.
       s.mass_kg = 1.0;
-      EXPECT_TRUE(w->AddObject(s, &err).valid()) << err;
+      EXPECT_TRUE(testing::AddOrFail(*w, s).valid());
     }
     return w;
   };
@@ -109,18 +109,19 @@ TEST(WorldSnapshot, SnapshotCarriesThePressureGradientState) {
     }
     return v;
   };
-  std::string err;
   auto world = make(true);
   run(*world, 10);
   WorldSnapshot snap;
   world->SaveState(&snap);
   run(*world, 20);
   const std::vector<double> uninterrupted = collect(*world);
-  ASSERT_TRUE(world->RestoreState(snap, &err)) << err;
+  core::Status restored = world->RestoreState(snap);
+  ASSERT_TRUE(restored.ok()) << restored.message();
   run(*world, 20);
   const std::vector<double> replay = collect(*world);
   auto fresh = make(true);
-  ASSERT_TRUE(fresh->RestoreState(snap, &err)) << err;
+  restored = fresh->RestoreState(snap);
+  ASSERT_TRUE(restored.ok()) << restored.message();
   EXPECT_EQ(fresh->time_s(), snap.time_s);
   run(*fresh, 20);
   const std::vector<double> fresh_replay = collect(*fresh);

@@ -24,10 +24,8 @@ using testing::MakeWorld;
 // flow and returns every pose component and cable node.
 std::vector<double> RunScene(int frames) {
   auto world = MakeWorld();
-  std::string err;
   for (int i = 0; i < 4; ++i) {
-    EXPECT_TRUE(world->AddObject(Box("box" + std::to_string(i), {0.2 * i, 0.1 * i, 0.4 + 0.7 * i}), &err).valid())
-        << err;
+    EXPECT_TRUE(testing::AddOrFail(*world, Box("box" + std::to_string(i), {0.2 * i, 0.1 * i, 0.4 + 0.7 * i})).valid());
   }
   world->SetHook("heli", {3, 0, 6}, {0.5, 0, 0});
   ObjectSpec c;
@@ -36,7 +34,7 @@ std::vector<double> RunScene(int frames) {
   c.dimensions = {0.02, 0, 3.0};
   c.mass_kg = 2.0;
   c.attached_to = "heli";
-  EXPECT_TRUE(world->AddObject(c, &err).valid()) << err;
+  EXPECT_TRUE(testing::AddOrFail(*world, c).valid());
   testing::ShearFlow flow(2.0);
   std::vector<double> out;
   std::vector<ObjectHandle> handles;
@@ -84,9 +82,8 @@ TEST(World, TwoWorldsCoexist) {
   // ODE is initialized once; worlds are independent.
   auto w1 = MakeWorld();
   auto w2 = MakeWorld();
-  std::string err;
-  ObjectHandle h1 = w1->AddObject(Box("a", {0, 0, 5}), &err);
-  ObjectHandle h2 = w2->AddObject(Box("a", {0, 0, 5}), &err);
+  ObjectHandle h1 = testing::AddOrFail(*w1, Box("a", {0, 0, 5}));
+  ObjectHandle h2 = testing::AddOrFail(*w2, Box("a", {0, 0, 5}));
   core::UniformFlow still({0, 0, 0});
   for (int f = 0; f < 5; ++f) w1->Step(still, kFrame);
   ObjectPose p1, p2;

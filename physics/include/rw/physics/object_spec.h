@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "rw/core/aero_coefficients.h"
+#include "rw/core/status.h"
 
 namespace rw::physics {
 
@@ -78,9 +79,9 @@ struct ObjectSpec {
 // aero cp_separated in [-3, 0]
 // and a valid table if any; position finite; orientation finite with a norm
 // within 1e-3 of 1; cable_segments in 1..200 for a cable; attached_to only for
-// a cable. Otherwise returns false and sets *error to a message that names
-// the object and the field.
-bool ValidateObjectSpec(const ObjectSpec& spec, std::string* error);
+// a cable. Returns OK if so, otherwise an error that names the object and the
+// field.
+core::Status ValidateObjectSpec(const ObjectSpec& spec);
 
 // Returns the geometric reference area of an object (m^2): box, its largest
 // face; sphere, pi r^2; cylinder, 2 r l; capsule, 2 r (l - 2 r) + pi r^2;

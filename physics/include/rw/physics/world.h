@@ -49,6 +49,7 @@
 
 #include "rw/core/aircraft_type.h"
 #include "rw/core/flow_field.h"
+#include "rw/core/status.h"
 #include "rw/physics/object_spec.h"
 
 namespace rw::physics {
@@ -123,9 +124,9 @@ struct WorldParams {
   GroundParams ground;               // The landing surface.
 };
 
-// Returns true if every parameter is finite and in range; otherwise false and
-// sets *error (naming the field).
-bool ValidateWorldParams(const WorldParams& params, std::string* error);
+// Returns OK if every parameter is finite and in range, otherwise an error
+// naming the field.
+core::Status ValidateWorldParams(const WorldParams& params);
 
 // A handle to an object of a world: slot index plus generation. Generation 0
 // is the null handle; a handle to a removed object never matches a new one.
@@ -175,17 +176,18 @@ class WorldImpl;
 // A world of objects. See the file comment.
 class World {
  public:
-  // Creates a world; on bad parameters returns nullptr and sets *error.
-  static std::unique_ptr<World> Create(const WorldParams& params, std::string* error);
+  // Creates a world, or returns the error of ValidateWorldParams.
+  static core::Result<std::unique_ptr<World>> Create(const WorldParams& params);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // Adds an object (validated here); returns its handle, or the null handle
-  // and sets *error if the spec is invalid or its id is already in use. A
-  // cable attached to an aircraft hangs from that aircraft's hook as last set
-  // by SetHook (or from initial_position if the hook was never set).
-  ObjectHandle AddObject(const ObjectSpec& spec, std::string* error);
+  // Adds an object (validated here); returns its handle (never null), or an
+  // error if the spec is invalid, its id is already in use or a cable's top
+  // is not above the landing surface. A cable attached to an aircraft hangs
+  // from that aircraft's hook as last set by SetHook (or from
+  // initial_position if the hook was never set).
+  core::Result<ObjectHandle> AddObject(const ObjectSpec& spec);
   // Removes an object; returns false if the handle is stale or null.
   bool RemoveObject(ObjectHandle handle);
   // Returns the handle of the object with this id, or the null handle.
@@ -229,11 +231,11 @@ class World {
   // Saves the state of every object into *snapshot.
   void SaveState(WorldSnapshot* snapshot) const;
   // Restores a state saved from this world with the same live objects;
-  // returns false and sets *error if the object set differs. Every replay
+  // returns an error, changing nothing, if the object set differs. Every replay
   // from a restored snapshot is bit-identical; compared with the run that
   // was never interrupted it agrees to round-off (ODE renormalizes the
   // quaternions it is given).
-  bool RestoreState(const WorldSnapshot& snapshot, std::string* error);
+  core::Status RestoreState(const WorldSnapshot& snapshot);
 
   // Returns the simulated time (s).
   double time_s() const;
