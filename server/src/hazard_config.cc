@@ -32,14 +32,14 @@ class HazardParser : public YamlFields {
     if (Has(root, "grid") && !ParseGrid(root["grid"], &c.grid)) return false;
     // The core validators know the physical bounds; their messages name the
     // key ("person.height_m must be positive ...").
-    if (const std::string e = core::ValidatePersonModel(c.person); !e.empty()) {
-      return Fail("", e);
+    if (const core::Status s = core::ValidatePersonModel(c.person); !s.ok()) {
+      return Fail("", s.message());
     }
-    if (const std::string e = core::ValidateHazardThresholds(c.thresholds); !e.empty()) {
-      return Fail("", e);
+    if (const core::Status s = core::ValidateHazardThresholds(c.thresholds); !s.ok()) {
+      return Fail("", s.message());
     }
-    if (const std::string e = core::ValidateHazardGridSpec(c.grid); !e.empty()) {
-      return Fail("", e);
+    if (const core::Status s = core::ValidateHazardGridSpec(c.grid); !s.ok()) {
+      return Fail("", s.message());
     }
     *out = std::move(c);
     return true;

@@ -91,8 +91,9 @@ class ObjectParser : public YamlFields {
       if (!GetNumbers(n, "initial_orientation", "", 4, a)) return false;
       spec->initial_orientation = Eigen::Quaterniond(a[0], a[1], a[2], a[3]);
     }
-    std::string why;
-    if (!physics::ValidateObjectSpec(*spec, &why)) return Fail("", "is invalid: " + why);
+    if (const core::Status why = physics::ValidateObjectSpec(*spec); !why.ok()) {
+      return Fail("", "is invalid: " + why.message());
+    }
     return true;
   }
 
@@ -264,9 +265,8 @@ bool ParseAeroTable(const std::string& text, const std::string& source, core::Ae
       t.cm.push_back(it->second[2]);
     }
   }
-  std::string why;
-  if (!core::ValidateAeroTable(t, &why)) {
-    *error = source + ": " + why;
+  if (const core::Status why = core::ValidateAeroTable(t); !why.ok()) {
+    *error = source + ": " + why.message();
     return false;
   }
   *table = std::move(t);

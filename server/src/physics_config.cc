@@ -80,8 +80,7 @@ class PhysicsParser : public YamlFields {
         if (!ReadMap(g, "ground.", GroundKeys(), {}, &p.ground)) return false;
       }
     }
-    std::string e;
-    if (!physics::ValidateWorldParams(p, &e)) return Fail("", e);
+    if (const core::Status s = physics::ValidateWorldParams(p); !s.ok()) return Fail("", s.message());
     *out = p;
     return true;
   }

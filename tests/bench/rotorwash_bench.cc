@@ -131,12 +131,12 @@ const HoverWake& GrownWake(int turns, int release_steps_per_convection_step = kF
     WakeParams params;
     params.turns = turns;
     params.release_steps_per_convection_step = release_steps_per_convection_step;
-    std::string error;
-    slot->model = WakeModel::Create({rw::test::Uh60a()}, params, &error);
-    if (!slot->model) {
-      std::fprintf(stderr, "wake model: %s\n", error.c_str());
+    auto model = WakeModel::Create({rw::test::Uh60a()}, params);
+    if (!model.ok()) {
+      std::fprintf(stderr, "wake model: %s\n", model.message().c_str());
       std::abort();
     }
+    slot->model = std::move(model).value();
     slot->inputs = slot->model->DefaultInputs();
     slot->inputs.aircraft[0].position = Eigen::Vector3d(0.0, 0.0, 7.62);
     slot->grown = slot->model->NewState();
@@ -468,11 +468,9 @@ BENCHMARK(BM_CostGrowth)->Arg(6)->Arg(60)->Arg(600)->ArgName("per_turn")->MinTim
 // (force and index of every cell), cells.
 void BM_HazardGrid(benchmark::State& state) {
   const HoverWake& hw = GrownWake(static_cast<int>(state.range(0)));
-  std::string error;
-  const auto grid =
-      HazardGridModel::Create(HazardGridSpec{}, PersonModel{}, HazardThresholds{}, &error);
-  if (!grid) {
-    state.SkipWithError(error.c_str());
+  const auto grid = HazardGridModel::Create(HazardGridSpec{}, PersonModel{}, HazardThresholds{});
+  if (!grid.ok()) {
+    state.SkipWithError(grid.message().c_str());
     return;
   }
   HazardGridState hazard(*grid);
@@ -493,7 +491,10 @@ void BM_HazardGrid(benchmark::State& state) {
     ev.EvaluatePrepared(segments, core, vel);
     vel.colwise() += wind;
     const auto t1 = std::chrono::steady_clock::now();
-    EvaluateHazardGrid(*grid, vel, 1.225, &hazard);
+    if (const Status evaluated = EvaluateHazardGrid(*grid, vel, 1.225, &hazard); !evaluated.ok()) {
+      state.SkipWithError(evaluated.message().c_str());
+      break;
+    }
     const auto t2 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(hazard.force_n.data());
     field_s += std::chrono::duration<double>(t1 - t0).count();

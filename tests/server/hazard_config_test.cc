@@ -53,8 +53,8 @@ TEST(HazardConfig, ShippedFileLoadsAndEqualsTheStructDefaults) {
   EXPECT_EQ(c.grid.extent_y_m, d.grid.extent_y_m);
   EXPECT_EQ(c.grid.cell_size_m, d.grid.cell_size_m);
   // And it builds the default grid: 60 x 60 cells of 6 stations.
-  const auto grid = rw::core::HazardGridModel::Create(c.grid, c.person, c.thresholds, &error);
-  ASSERT_TRUE(grid.has_value()) << error;
+  const auto grid = rw::core::HazardGridModel::Create(c.grid, c.person, c.thresholds);
+  ASSERT_TRUE(grid.ok()) << grid.message();
   EXPECT_EQ(grid->point_count(), 60 * 60 * 6);
 }
 

@@ -248,8 +248,12 @@ TEST(ObjectConfig, ShippedScenarioFilesLoadIntoAWorld) {
     std::string err;
     ASSERT_TRUE(LoadObjectConfig(path, &specs, &err)) << err;
     EXPECT_FALSE(specs.empty());
-    std::unique_ptr<World> world = World::Create(WorldParams{}, &err);
-    for (const ObjectSpec& s : specs) EXPECT_TRUE(world->AddObject(s, &err).valid()) << err;
+    auto world = World::Create(WorldParams{});
+    ASSERT_TRUE(world.ok()) << world.message();
+    for (const ObjectSpec& s : specs) {
+      const auto added = (*world)->AddObject(s);
+      EXPECT_TRUE(added.ok()) << added.message();
+    }
   }
 }
 

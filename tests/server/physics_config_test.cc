@@ -117,8 +117,8 @@ ground:
   EXPECT_EQ(p.ground.deck_center_m.x(), -40.0);
   EXPECT_EQ(p.ground.deck_size_m.y(), 15.0);
   // And the world accepts it: a deck 12 m up with edges.
-  auto world = rw::physics::World::Create(p, &error);
-  EXPECT_NE(world, nullptr) << error;
+  const auto world = rw::physics::World::Create(p);
+  EXPECT_TRUE(world.ok()) << world.message();
 }
 
 TEST(PhysicsConfig, BadValuesAreRejectedNamingTheKey) {
