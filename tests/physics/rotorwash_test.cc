@@ -1,5 +1,6 @@
-// Objects in the real rotorwash: the UH-60A's free-vortex wake (lead's
-// rw/core/wake.h) hovering at 15 ft (4.57 m) hub height over the ground.
+// Objects in the real rotorwash: a site (rw/physics/site.h) with one UH-60A
+// hovering at 15 ft (4.57 m) hub height over the ground, its free-vortex wake
+// and the boxes stepped frame by frame by the site pipeline.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,12 +8,11 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
-#include "rw/core/aircraft_type.h"
-#include "rw/core/induced_velocity.h"
-#include "rw/core/multipole.h"
-#include "rw/core/wake.h"
+#include "rw/core/status.h"
+#include "rw/physics/site.h"
 #include "rw/physics/world.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
@@ -67,29 +67,47 @@ double LowestCorner(const ObjectPose& p, const Eigen::Vector3d& d) {
 // from the rotor axis (12 m, 1.47 R: the outwash region, 16-22 m/s at
 // 0.1-1.2 m height in this wake), on bearings 360 deg / n apart so that they do
 // not interact, friction 0.6, restitution 0.3. They differ only in mass.
-// The wake is grown to reach `reach` (m) from the axis along the ground.
+// The site serves out to `reach` (m) from the axis: its wake is grown to
+// reach that far along the ground.
 std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double seconds,
                                  double spot, double reach) {
   const double hub = 4.57;
-  const core::AircraftType type = test::Uh60a();
-  core::WakeParams wp;
-  const double vh = core::HoverInducedVelocity(type.default_gross_weight_n, 8.18, 1.225);
-  wp.turns = core::TurnsToReach(type.rotors[0], wp, hub, vh, reach);
-  std::string err;
-  auto model = core::WakeModel::Create({type}, wp, &err);
-  EXPECT_NE(model, nullptr) << err;
-  auto state = model->NewState();
-  core::MultipoleOptions mo;
-  mo.parallel_for = test::ThreadedFor(2);
-  core::MultipoleEvaluator evaluator(mo);
-  core::WakeInputs in = model->DefaultInputs();
-  in.aircraft[0].position = {0, 0, hub};
-  core::WakeFlowField flow(*model, *state, evaluator);
-  const double dt = 1.0 / type.BladePassageHz();
+  SiteConfig config;
+  config.aircraft_types = {test::Uh60a()};
+  // The wake reaches `reach` itself (TurnsToReach, no margin); the region is
+  // that one point, so no floor on the turns either.
+  config.served_region_m = {{reach, 0.0}};
+  config.wake_policy.reach_margin_radii = 0.0;
+  config.wake_policy.min_turns = 1.0;
+  // One Heun step per 18 deg azimuth step (5 per frame): the fine-step wake
+  // the outcomes below were measured with.
+  config.wake.release_steps_per_convection_step = 1;
+  config.evaluator = SiteEvaluator::kMultipole;
+  config.relative_error = 1e-4;
+  core::Result<std::unique_ptr<SiteModel>> made = SiteModel::Create(config);
+  EXPECT_TRUE(made.ok()) << made.message();
+  if (!made.ok()) return {};
+  const SiteModel& model = **made;
+  std::unique_ptr<SiteState> state = model.NewState(test::ThreadedFor(2));
+  FrameInputs in;
+  AircraftInput heli;
+  heli.aircraft_id = "heli";
+  heli.type_name = "UH-60A";
+  heli.pose.position = {0, 0, hub};
+  in.aircraft.push_back(heli);
+  const double dt = SiteFramePeriod(model, *state, &in);
+  const double turns =
+      SiteWakeTurns(model.config(), config.aircraft_types[0], heli.pose.position, 0.0,
+                    in.environment.air_density_kg_m3);
+  FrameOutputs out;
+  std::vector<SiteEvent> events;
   // Grow the wake to its full length before the boxes feel it.
-  const int warmup = static_cast<int>(std::ceil(wp.turns * 2 * kPi / 27.0 / dt)) + 1;
-  for (int f = 0; f < warmup; ++f) core::StepWake(*model, in, *state, evaluator, dt);
-  auto world = World::Create(WorldParams{}, &err);
+  const int warmup = static_cast<int>(std::ceil(turns * 2 * kPi / 27.0 / dt)) + 1;
+  for (int f = 0; f < warmup; ++f) {
+    Step(model, *state, in, dt, &out);
+    events.insert(events.end(), out.events.begin(), out.events.end());
+  }
+  const World& world = SiteWorld(*state);
   std::vector<ObjectHandle> handles;
   for (size_t i = 0; i < masses.size(); ++i) {
     ObjectSpec s;
@@ -101,32 +119,33 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
     const double bearing = 2 * kPi * i / masses.size();
     s.initial_position = {spot * std::cos(bearing), spot * std::sin(bearing), 0.4572};
     s.initial_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(bearing, Eigen::Vector3d::UnitZ()));
-    handles.push_back(world->AddObject(s, &err));
-    EXPECT_TRUE(handles.back().valid()) << err;
+    const core::Status added = UpsertObject(model, *state, s);
+    EXPECT_TRUE(added.ok()) << added.message();
+    handles.push_back(world.Find(s.object_id));
   }
-  std::vector<Outcome> out(masses.size());
+  std::vector<Outcome> result(masses.size());
   std::vector<double> prev_vz(masses.size(), 0.0);
   std::vector<bool> aloft(masses.size(), false);
   std::vector<double> flight_top(masses.size(), 0.0);  // Last flight's top corner (m).
   const int frames = static_cast<int>(seconds / dt);
   ObjectPose p;
   for (int f = 0; f < frames; ++f) {
-    core::StepWake(*model, in, *state, evaluator, dt);
-    flow.Refresh();
-    world->Step(flow, dt);
+    Step(model, *state, in, dt, &out);
+    events.insert(events.end(), out.events.begin(), out.events.end());
     for (size_t i = 0; i < handles.size(); ++i) {
-      world->Pose(handles[i], &p);
-      out[i].max_tilt = std::max(out[i].max_tilt, Tilt(p));
-      out[i].max_rise = std::max(out[i].max_rise, p.position.z() - 0.4572);
-      const double clearance = LowestCorner(p, world->Spec(handles[i])->dimensions);
-      out[i].max_clearance = std::max(out[i].max_clearance, clearance);
-      if (prev_vz[i] < -0.3 && p.velocity.z() > 0.1) ++out[i].bounces;
+      world.Pose(handles[i], &p);
+      Outcome& o = result[i];
+      o.max_tilt = std::max(o.max_tilt, Tilt(p));
+      o.max_rise = std::max(o.max_rise, p.position.z() - 0.4572);
+      const double clearance = LowestCorner(p, world.Spec(handles[i])->dimensions);
+      o.max_clearance = std::max(o.max_clearance, clearance);
+      if (prev_vz[i] < -0.3 && p.velocity.z() > 0.1) ++o.bounces;
       if (p.position.head<2>().norm() < reach - 2.0) {
-        out[i].max_clearance_inside = std::max(out[i].max_clearance_inside, clearance);
+        o.max_clearance_inside = std::max(o.max_clearance_inside, clearance);
         if (!aloft[i] && clearance > 0.02) {
           aloft[i] = true;
-          ++out[i].flights;
-          if (flight_top[i] > kThrownClearance) ++out[i].rebounds;
+          ++o.flights;
+          if (flight_top[i] > kThrownClearance) ++o.rebounds;
           flight_top[i] = clearance;
         } else if (aloft[i] && clearance < 0.005) {
           aloft[i] = false;
@@ -138,17 +157,17 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
     }
   }
   for (size_t i = 0; i < handles.size(); ++i) {
-    world->Pose(handles[i], &p);
-    const Eigen::Vector3d start = world->Spec(handles[i])->initial_position;
-    out[i].mass_kg = masses[i];
-    out[i].displacement = (p.position - start).head<2>().norm();
-    out[i].radial_gain = p.position.head<2>().norm() - spot;
-    out[i].at_rest = p.at_rest;
+    world.Pose(handles[i], &p);
+    const Eigen::Vector3d start = world.Spec(handles[i])->initial_position;
+    result[i].mass_kg = masses[i];
+    result[i].displacement = (p.position - start).head<2>().norm();
+    result[i].radial_gain = p.position.head<2>().norm() - spot;
+    result[i].at_rest = p.at_rest;
   }
-  std::vector<PhysicsEvent> events;
-  world->DrainEvents(&events);
-  EXPECT_TRUE(events.empty()) << events.front().message;  // No guard trips in a real wash.
-  return out;
+  // No guard trips in a real wash, and no input rejected.
+  EXPECT_TRUE(events.empty()) << events.front().source << " '" << events.front().key
+                              << "': " << events.front().message;
+  return result;
 }
 
 TEST(Rotorwash, Figure10BoxesInTheUh60aOutwash) {
