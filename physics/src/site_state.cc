@@ -181,4 +181,13 @@ long long SiteFrames(const SiteState& state) { return state.impl().frames; }
 double SiteTime(const SiteState& state) { return state.impl().time_s; }
 const World& SiteWorld(const SiteState& state) { return *state.impl().world; }
 
+SiteWakeCounters WakeCounters(const SiteState& state) {
+  SiteWakeCounters c;
+  for (const auto& w : state.impl().wakes) {
+    c.nonfinite_nodes += w->state->nonfinite_nodes();
+    c.cut_segments += w->state->cut_segments();
+  }
+  return c;
+}
+
 }  // namespace rw::physics

@@ -323,6 +323,13 @@ long long SiteFrames(const SiteState& state);
 double SiteTime(const SiteState& state);
 // The world of the site (objects), for read-only inspection.
 const World& SiteWorld(const SiteState& state);
+// The wakes' numerical guards: counts since each wake started, summed over
+// the wakes alive (fading ones included; a dropped wake's counts go with it).
+struct SiteWakeCounters {
+  long long nonfinite_nodes = 0;  // Marker updates that came out non-finite (the marker kept its position, its segments lost their circulation).
+  long long cut_segments = 0;     // Segments silenced by the over-stretch cut.
+};
+SiteWakeCounters WakeCounters(const SiteState& state);
 
 }  // namespace rw::physics
 
