@@ -1,5 +1,6 @@
-// Slung cables in the real rotorwash: the UH-60A's free-vortex wake over the
-// ground, a 10 ft cable on its cargo hook (reference design Figure 14).
+// Slung cables in the real rotorwash: a site (rw/physics/site.h) with the
+// UH-60A's free-vortex wake over the ground and a 10 ft cable on its cargo
+// hook (reference design Figure 14), stepped by the site pipeline.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,9 +12,8 @@
 #include <vector>
 
 #include "rw/core/aircraft_type.h"
-#include "rw/core/induced_velocity.h"
-#include "rw/core/multipole.h"
-#include "rw/core/wake.h"
+#include "rw/core/status.h"
+#include "rw/physics/site.h"
 #include "rw/physics/world.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
@@ -55,62 +55,79 @@ struct CableRun {
   bool finite = true;
 };
 
-// Runs a set-up: the wake grown to its full length first, then a 10 ft,
-// 1/2 in, 2 kg (steel rope, 0.66 kg/m) cable of 20 links released from the
-// hook hanging straight down (lying on the ground beyond it if the hook is
-// lower than the cable is long), for k.seconds at the blade-passage rate.
+// Runs a set-up on a site: the wake grown to its full length first (Step
+// with no objects), then a 10 ft, 1/2 in, 2 kg (steel rope, 0.66 kg/m) cable
+// of 20 links released from the hook hanging straight down (lying on the
+// ground beyond it if the hook is lower than the cable is long), for
+// k.seconds at the blade-passage rate. Without the rotor the site has no
+// aircraft: the flow is the wind alone, and the cable hangs from its hook
+// point as placed (a hook that no aircraft moves stays where it was built).
 CableRun RunCable(const CableCase& k) {
   core::AircraftType type = test::Uh60a();
   const double tilt = k.shaft_tilt_deg * kPi / 180.0;
   type.rotors[0].shaft_axis = {std::sin(tilt), 0.0, std::cos(tilt)};
   type.hook_offset_m = k.hook_offset;
-  core::WakeParams wp;
-  wp.root_trailer = k.root_trailer;
-  wp.azimuth_step_rad = k.azimuth_step_deg * kPi / 180.0;
-  const double vh = core::HoverInducedVelocity(type.default_gross_weight_n, 8.18, 1.225);
-  wp.turns = core::TurnsToReach(type.rotors[0], wp, k.hub_m, vh, k.reach_m);
-  std::string err;
-  auto model = core::WakeModel::Create({type}, wp, &err);
-  EXPECT_NE(model, nullptr) << err;
-  auto state = model->NewState();
-  core::MultipoleOptions mo;
-  mo.parallel_for = test::ThreadedFor(2);
-  core::MultipoleEvaluator evaluator(mo);
-  core::WakeInputs in = model->DefaultInputs();
-  in.aircraft[0].position = {0, 0, k.hub_m};
+  SiteConfig config;
+  config.aircraft_types = {type};
+  config.wake.root_trailer = k.root_trailer;
+  config.wake.azimuth_step_rad = k.azimuth_step_deg * kPi / 180.0;
+  // One Heun step per azimuth step (the fine-step wake the buffeting was
+  // measured and converged with).
+  config.wake.release_steps_per_convection_step = 1;
+  // The wake reaches k.reach_m along the ground (TurnsToReach, no margin),
+  // however short that is.
+  config.served_region_m = {{k.reach_m, 0.0}};
+  config.wake_policy.reach_margin_radii = 0.0;
+  config.wake_policy.min_turns = 1.0;
+  config.evaluator = SiteEvaluator::kMultipole;
+  config.relative_error = 1e-4;
+  core::Result<std::unique_ptr<SiteModel>> made = SiteModel::Create(config);
+  EXPECT_TRUE(made.ok()) << made.message();
+  if (!made.ok()) return {};
+  const SiteModel& model = **made;
+  std::unique_ptr<SiteState> state = model.NewState(test::ThreadedFor(2));
+  FrameInputs in;
   in.environment.wind = k.wind;
-  core::WakeFlowField wake(*model, *state, evaluator);
-  core::UniformFlow no_rotor(k.wind);
-  core::FlowField& flow = k.with_rotor ? static_cast<core::FlowField&>(wake) : no_rotor;
+  AircraftInput heli;
+  heli.aircraft_id = "heli";
+  heli.type_name = type.name;
+  heli.pose.position = {0, 0, k.hub_m};
+  if (k.with_rotor) in.aircraft.push_back(heli);
+  // The UH-60A's blade passage with and without the rotor, so that both runs
+  // sample the flow alike.
   const double dt = 1.0 / type.BladePassageHz();
+  FrameOutputs frame;
+  int events = 0;
   if (k.with_rotor) {
-    const int warmup = static_cast<int>(std::ceil(wp.turns * 2 * kPi / 27.0 / dt)) + 1;
-    for (int f = 0; f < warmup; ++f) core::StepWake(*model, in, *state, evaluator, dt);
+    const double turns = SiteWakeTurns(model.config(), type, heli.pose.position, 0.0,
+                                       in.environment.air_density_kg_m3);
+    const int warmup = static_cast<int>(std::ceil(turns * 2 * kPi / 27.0 / dt)) + 1;
+    for (int f = 0; f < warmup; ++f) {
+      Step(model, *state, in, dt, &frame);
+      events += static_cast<int>(frame.events.size());
+    }
   }
-  auto world = World::Create(WorldParams{}, &err);
-  const Eigen::Vector3d hook =
-      HookPosition(type, in.aircraft[0].position, in.aircraft[0].orientation);
-  world->SetHook("heli", hook, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d hook = HookPosition(type, heli.pose.position, heli.pose.orientation);
   ObjectSpec c;
   c.object_id = "sling";
   c.shape = ShapeKind::kCable;
   c.dimensions = {0.0127, 0, k.length_m};
   c.mass_kg = 2.0 * k.length_m / 3.048;
   c.attached_to = "heli";
-  ObjectHandle h = world->AddObject(c, &err);
-  EXPECT_TRUE(h.valid()) << err;
+  c.initial_position = hook;
+  const core::Status added = UpsertObject(model, *state, c);
+  EXPECT_TRUE(added.ok()) << added.message();
+  const World& world = SiteWorld(*state);
+  const ObjectHandle h = world.Find(c.object_id);
   const int frames = static_cast<int>(k.seconds / dt);
   const int skip = frames / 5;
   std::vector<Eigen::Vector2d> offsets;
   CableRun out;
   Eigen::Matrix3Xd nodes;
   for (int f = 0; f < frames; ++f) {
-    if (k.with_rotor) {
-      core::StepWake(*model, in, *state, evaluator, dt);
-      wake.Refresh();
-    }
-    world->Step(flow, dt);
-    world->CableNodes(h, &nodes);
+    Step(model, *state, in, dt, &frame);
+    events += static_cast<int>(frame.events.size());
+    world.CableNodes(h, &nodes);
     out.finite = out.finite && nodes.allFinite();
     const Eigen::Vector3d end = nodes.col(nodes.cols() - 1);
     const Eigen::Vector2d o = (end - hook).head<2>();
@@ -136,11 +153,10 @@ CableRun RunCable(const CableCase& k) {
   for (const Eigen::Vector2d& o : offsets) out.rms += (o - mean).squaredNorm() / n;
   out.rms = std::sqrt(out.rms);
   out.mean = mean.norm();
-  std::vector<PhysicsEvent> events;
-  world->DrainEvents(&events);
-  out.events = static_cast<int>(events.size());
-  out.wake_nonfinite = state->nonfinite_nodes();
-  out.wake_cut = state->cut_segments();
+  out.events = events;
+  const SiteWakeCounters counters = WakeCounters(*state);
+  out.wake_nonfinite = counters.nonfinite_nodes;
+  out.wake_cut = counters.cut_segments;
   return out;
 }
 
