@@ -1,10 +1,11 @@
-// rotorwash-bench: the performance benchmarks of issue 3. They report, they
-// do not assert. Counters:
+// rotorwash-bench: how fast a frame is computed, from the core's kernels and
+// evaluators up. The cases report, they do not assert timings. Counters:
 //   realtime_fraction  compute time per frame / frame period (1 / 17.2 Hz);
 //   rel_l2_error       relative L2 error against the direct sum;
 //   interactions_per_s source-target pairs per second (direct kernel);
 //   field_ms / hazard_ms flow and force/index time of the hazard grid.
-// Run with --benchmark_format=json for machine-readable output.
+// Run with --benchmark_format=json for machine-readable output; what each
+// case measures and the latest table: tests/bench/README.md.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
@@ -268,7 +269,8 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   state.counters["field_error"] = field_error;
 }
 
-// Issue 3 benchmark 1: UH-60A hover in ground effect, hub 7.62 m, 400 wake
+// The seed case: the cost of one frame (wake step and flow at fixed field
+// points) for the UH-60A hovering in ground effect, hub 7.62 m, 400 wake
 // elements, 10^4 field points; args = (threads, release steps per
 // convection step: 5 = the real-time frame-step wake, 1 = the fine-step wake,
 // -log10 of the field's requested relative error: 4 = the default 1e-4, 3 =
@@ -291,10 +293,10 @@ BENCHMARK(BM_SeedCase)
     ->MinTime(1.0)
     ->Unit(benchmark::kMillisecond);
 
-// Issue 3 benchmark 2: realtime_fraction vs field points for 400 and 4000
-// wake elements; args = (turns, field points, release steps per convection
-// step), one thread. The frame-step wake at every size, the fine-step wake at
-// the two issue targets.
+// The real-time curve: how the frame's cost grows with the field points
+// (10^2 .. 10^5) for 400 and 4000 wake elements; args = (turns, field
+// points, release steps per convection step), one thread. The frame-step
+// wake at every size, the fine-step wake at 400 x 10^4 and 4000 x 10^5.
 void BM_RealtimeCurve(benchmark::State& state) {
   const Eigen::Matrix3Xd points = RandomBoxPoints(static_cast<int>(state.range(1)));
   RunFrames(state, static_cast<int>(state.range(0)), points, 1, static_cast<int>(state.range(2)));
@@ -308,11 +310,11 @@ BENCHMARK(BM_RealtimeCurve)
     ->MinTime(0.5)
     ->Unit(benchmark::kMillisecond);
 
-// Issue 3 benchmark 3: N = M vector particles (strengths uniform in
-// [-1, 1]^3, sources and separate targets uniform in a 100 x 100 x 25 box,
-// fixed seed); time per evaluation including the tree build; rel_l2_error
-// vs the direct sum over the first 2,000 targets. Args: (N, -log10 eps,
-// threads).
+// The multipole method on its own, comparable with other FMM codes: N = M
+// vector particles (strengths uniform in [-1, 1]^3, sources and separate
+// targets uniform in a 100 x 100 x 25 box, fixed seed); time per evaluation
+// including the tree build; rel_l2_error vs the direct sum over the first
+// 2,000 targets. Args: (N, -log10 eps, threads).
 struct ParticleCase {
   Eigen::Matrix3Xd pos, str, tgt, ref;
 };
@@ -379,8 +381,9 @@ BENCHMARK(BM_Particles)
     ->MinTime(0.5)
     ->Unit(benchmark::kMillisecond);
 
-// Issue 3 benchmark 4: direct segment kernel, 400 segments x 10^4 points,
-// one thread; arg 0 = double (the reference), 1 = single precision.
+// The direct segment kernel's throughput (the near field's cost per pair):
+// 400 segments x 10^4 points, one thread; arg 0 = double (the reference),
+// 1 = single precision.
 void BM_DirectKernel(benchmark::State& state) {
   const bool single = state.range(0) == 1;
   const HoverWake& hw = GrownWake(5);
@@ -408,11 +411,14 @@ void BM_DirectKernel(benchmark::State& state) {
 }
 BENCHMARK(BM_DirectKernel)->Arg(0)->Arg(1)->ArgName("single")->MinTime(0.5)->Unit(benchmark::kMillisecond);
 
-// Cost growth: one self-induction evaluation (N segments incl. ground images
-// at their N/2 + nodes) of a prescribed ground-effect wake (4 blades, 20
-// turns spreading along the ground) resolved ever finer, N ~ 1e3 .. 1e5, at
-// the default error 1e-4, one thread. The slope of log(time) vs log(N) is
-// the growth exponent (N log N gives ~1.1 over this range).
+// Cost growth of the method at fixed core size: one self-induction
+// evaluation (N segments incl. ground images at their N/2 + nodes) of a
+// prescribed ground-effect wake (4 blades, 20 turns spreading along the
+// ground) resolved ever finer, N ~ 1e3 .. 1e5, at the default error 1e-4,
+// one thread. The slope of log(time) vs log(N) is the growth exponent
+// (N log N gives ~1.1 over this range); as segments shorten at fixed core
+// radius the near zone fills, so the slope measures the core as well as the
+// method.
 SegmentSet PrescribedWake(int per_turn) {
   const int turns = 20, blades = 4;
   const double r_tip = 8.18, hub = 7.62;
@@ -460,7 +466,7 @@ void BM_CostGrowth(benchmark::State& state) {
 }
 BENCHMARK(BM_CostGrowth)->Arg(6)->Arg(60)->Arg(600)->ArgName("per_turn")->MinTime(0.5)->Unit(benchmark::kMillisecond);
 
-// The hazard grid of issue 4: the default 60 x 60 m grid at 1 m cells with 6
+// The hazard grid's cost: the default 60 x 60 m grid at 1 m cells with 6
 // stations (21,600 field points, a prepared target tree) around the hovering
 // UH-60A of the seed case, the wake's segments evaluated at every station and
 // turned into forces and indices; arg = wake turns (5: 400 elements, 50:
