@@ -17,6 +17,7 @@
 #include "rw/physics/world.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
+#include "test_site.h"
 
 namespace rw::physics {
 namespace {
@@ -67,24 +68,12 @@ CableRun RunCable(const CableCase& k) {
   const double tilt = k.shaft_tilt_deg * kPi / 180.0;
   type.rotors[0].shaft_axis = {std::sin(tilt), 0.0, std::cos(tilt)};
   type.hook_offset_m = k.hook_offset;
-  SiteConfig config;
-  config.aircraft_types = {type};
+  SiteConfig config = testing::ReachSiteConfig(type, k.reach_m);
   config.wake.root_trailer = k.root_trailer;
   config.wake.azimuth_step_rad = k.azimuth_step_deg * kPi / 180.0;
-  // One Heun step per azimuth step (the fine-step wake the buffeting was
-  // measured and converged with).
-  config.wake.release_steps_per_convection_step = 1;
-  // The wake reaches k.reach_m along the ground (TurnsToReach, no margin),
-  // however short that is.
-  config.served_region_m = {{k.reach_m, 0.0}};
-  config.wake_policy.reach_margin_radii = 0.0;
-  config.wake_policy.min_turns = 1.0;
-  config.evaluator = SiteEvaluator::kMultipole;
-  config.relative_error = 1e-4;
-  core::Result<std::unique_ptr<SiteModel>> made = SiteModel::Create(config);
-  EXPECT_TRUE(made.ok()) << made.message();
-  if (!made.ok()) return {};
-  const SiteModel& model = **made;
+  std::unique_ptr<SiteModel> made = testing::MakeSiteModel(config);
+  if (made == nullptr) return {};
+  const SiteModel& model = *made;
   std::unique_ptr<SiteState> state = model.NewState(test::ThreadedFor(2));
   FrameInputs in;
   in.environment.wind = k.wind;
@@ -99,9 +88,7 @@ CableRun RunCable(const CableCase& k) {
   FrameOutputs frame;
   int events = 0;
   if (k.with_rotor) {
-    const double turns = SiteWakeTurns(model.config(), type, heli.pose.position, 0.0,
-                                       in.environment.air_density_kg_m3);
-    const int warmup = static_cast<int>(std::ceil(turns * 2 * kPi / 27.0 / dt)) + 1;
+    const int warmup = testing::WakeGrowthFrames(model, heli, in.environment.air_density_kg_m3, dt);
     for (int f = 0; f < warmup; ++f) {
       Step(model, *state, in, dt, &frame);
       events += static_cast<int>(frame.events.size());

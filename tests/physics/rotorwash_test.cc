@@ -16,6 +16,7 @@
 #include "rw/physics/world.h"
 #include "support/test_parallel.h"
 #include "support/uh60a.h"
+#include "test_site.h"
 
 namespace rw::physics {
 namespace {
@@ -68,26 +69,13 @@ double LowestCorner(const ObjectPose& p, const Eigen::Vector3d& d) {
 // 0.1-1.2 m height in this wake), on bearings 360 deg / n apart so that they do
 // not interact, friction 0.6, restitution 0.3. They differ only in mass.
 // The site serves out to `reach` (m) from the axis: its wake is grown to
-// reach that far along the ground.
+// reach that far along the ground (testing::ReachSiteConfig).
 std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double seconds,
                                  double spot, double reach) {
   const double hub = 4.57;
-  SiteConfig config;
-  config.aircraft_types = {test::Uh60a()};
-  // The wake reaches `reach` itself (TurnsToReach, no margin); the region is
-  // that one point, so no floor on the turns either.
-  config.served_region_m = {{reach, 0.0}};
-  config.wake_policy.reach_margin_radii = 0.0;
-  config.wake_policy.min_turns = 1.0;
-  // One Heun step per 18 deg azimuth step (5 per frame): the fine-step wake
-  // the outcomes below were measured with.
-  config.wake.release_steps_per_convection_step = 1;
-  config.evaluator = SiteEvaluator::kMultipole;
-  config.relative_error = 1e-4;
-  core::Result<std::unique_ptr<SiteModel>> made = SiteModel::Create(config);
-  EXPECT_TRUE(made.ok()) << made.message();
-  if (!made.ok()) return {};
-  const SiteModel& model = **made;
+  std::unique_ptr<SiteModel> made = testing::MakeSiteModel(testing::ReachSiteConfig(test::Uh60a(), reach));
+  if (made == nullptr) return {};
+  const SiteModel& model = *made;
   std::unique_ptr<SiteState> state = model.NewState(test::ThreadedFor(2));
   FrameInputs in;
   AircraftInput heli;
@@ -96,13 +84,10 @@ std::vector<Outcome> RunFigure10(const std::vector<double>& masses, double secon
   heli.pose.position = {0, 0, hub};
   in.aircraft.push_back(heli);
   const double dt = SiteFramePeriod(model, *state, &in);
-  const double turns =
-      SiteWakeTurns(model.config(), config.aircraft_types[0], heli.pose.position, 0.0,
-                    in.environment.air_density_kg_m3);
   FrameOutputs out;
   std::vector<SiteEvent> events;
   // Grow the wake to its full length before the boxes feel it.
-  const int warmup = static_cast<int>(std::ceil(turns * 2 * kPi / 27.0 / dt)) + 1;
+  const int warmup = testing::WakeGrowthFrames(model, heli, in.environment.air_density_kg_m3, dt);
   for (int f = 0; f < warmup; ++f) {
     Step(model, *state, in, dt, &out);
     events.insert(events.end(), out.events.begin(), out.events.end());
