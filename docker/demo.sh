@@ -1,29 +1,62 @@
 #!/usr/bin/env bash
-# The demo: installs the Debian packages, builds the tools (Release) and runs
-# rotorwash-flow on the UH-60A hovering at 25 ft (7.62 m) hub height in still
-# air, printing the time-mean and peak outwash along a radial line.
+# The demo: installs the Debian packages, builds, starts rotorwashd with the
+# shipped config (config/rotorwashd.yaml, real-time clock, loopback DDS),
+# drives it with rotorwash-station through config/scenarios/demo_uh60_hover.yaml
+# (a UH-60A hovering at 15 ft over boxes of 0.2 / 3 / 600 kg), prints what came
+# back (the boxes' poses, the hazard grid, the personnel hazard, the server
+# status and events), and stops the daemon with SIGTERM. Then, as a second
+# example, the UH-60A 25 ft outwash profile from rotorwash-flow.
 # Usage (as root, from anywhere): bash docker/demo.sh [build-dir]
+# RW_DEMO_SKIP_OUTWASH=1 skips the second example.
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-"$top/build"}
 bash "$top/docker/install-deps.sh"
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j"$jobs" --target rotorwash-flow
+cmake --build "$build" -j"$jobs" --target rotorwashd rotorwash-station rotorwash-flow
 out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-"$build/bin/rotorwash-flow" --aircraft UH-60A --hub 0,0,7.62 --duration 30 --average 10 \
-  --points "$top/config/points/uh60a_outwash_profile.csv" --out "$out/outwash.csv"
-echo
-echo "UH-60A, 97.9 kN, hub 7.62 m (25 ft) above ground, still air; mean and peak over the last 10 s of 30 s:"
-python3 - "$out/outwash.csv" <<'PY'
+daemon_pid=""
+cleanup() {
+  if [ -n "$daemon_pid" ] && kill -0 "$daemon_pid" 2>/dev/null; then kill -TERM "$daemon_pid"; fi
+  rm -rf "$out"
+}
+trap cleanup EXIT
+# Loopback only (the network rule): the daemon and the station use this profile.
+export RW_DDS_PROFILE="$top/config/dds/loopback.xml"
+domain=42
+
+echo "== rotorwashd: shipped config, domain $domain"
+"$build/bin/rotorwashd" --config "$top/config/rotorwashd.yaml" --domain "$domain" \
+  --dds-profile "$RW_DDS_PROFILE" > "$out/daemon.out" 2> "$out/daemon.err" &
+daemon_pid=$!
+echo "== rotorwash-station: config/scenarios/demo_uh60_hover.yaml (12 s in real time)"
+"$build/bin/rotorwash-station" run "$top/config/scenarios/demo_uh60_hover.yaml" \
+  --record "$out/rec" --domain "$domain" --skip wake_geometry
+echo "== SIGTERM to rotorwashd"
+kill -TERM "$daemon_pid"
+rc=0
+wait "$daemon_pid" || rc=$?
+daemon_pid=""
+echo "rotorwashd exited with $rc"
+tail -n 8 "$out/daemon.err" | sed 's/^/  daemon: /'
+python3 "$top/docker/demo_summary.py" "$out/rec"
+
+if [ "${RW_DEMO_SKIP_OUTWASH:-0}" != 1 ]; then
+  echo
+  echo "== second example: rotorwash-flow, UH-60A hub 7.62 m (25 ft), mean and peak over the last 10 s of 30 s"
+  "$build/bin/rotorwash-flow" --aircraft UH-60A --hub 0,0,7.62 --duration 30 --average 10 \
+    --points "$top/config/points/uh60a_outwash_profile.csv" --out "$out/outwash.csv" 2> "$out/flow.err"
+  python3 - "$out/outwash.csv" <<'PY'
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 R = 8.18
 print(f"{'r (m)':>7} {'r/R':>5} {'z (m)':>6} {'mean (m/s)':>11} {'peak (m/s)':>11} {'mean (kt)':>10}")
 for r in rows:
     x, y, z = float(r['x']), float(r['y']), float(r['z'])
-    rr = math.hypot(x, y)
+    if abs(y) > 1e-9 or x < 0:
+        continue
     m, p = float(r['speed_mean']), float(r['speed_peak'])
-    print(f"{rr:7.1f} {rr/R:5.2f} {z:6.2f} {m:11.2f} {p:11.2f} {m*1.943844:10.1f}")
+    print(f"{x:7.1f} {x/R:5.2f} {z:6.2f} {m:11.2f} {p:11.2f} {m*1.943844:10.1f}")
 PY
+fi

@@ -22,7 +22,9 @@ std::string Num(double v) {
 }
 
 std::string Vec(const Eigen::Vector3d& v) {
-  return "(" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + ")";
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "(%.6g, %.6g, %.6g)", v.x(), v.y(), v.z());
+  return buf;
 }
 
 bool Finite(const Eigen::Vector3d& v) { return v.allFinite(); }

@@ -197,7 +197,8 @@ TEST(SiteTest, BadInputsAreRejectedAndChangeNothingElse) {
       in.personnel.push_back({"p", {1e9, 0, 0}, 0.0});
       FlowQueryInput q;
       q.query_id = "far";
-      q.points = Eigen::Vector3d(1e300, 0, 0);
+      q.points = Eigen::Matrix3Xd::Zero(3, 1);
+      q.points(0, 0) = 1e300;
       in.queries.push_back(q);
       in.environment.air_density_kg_m3 = -1.0;
     }

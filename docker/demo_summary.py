@@ -1,0 +1,69 @@
+"""Prints what a rotorwash-station recording of the demo received: the boxes'
+poses, the hazard grid, the personnel hazard, the server status and events.
+Usage: python3 docker/demo_summary.py RECORD_DIR"""
+import json
+import math
+import os
+import sys
+
+rec = sys.argv[1]
+R = 8.18  # UH-60A rotor radius (m).
+
+
+def read(topic):
+    path = os.path.join(rec, topic + ".jsonl")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+poses = read("object_pose")
+print("\n== objects (first and last pose received)")
+print(f"{'object':>11} {'x0':>7} {'y0':>7} {'x':>7} {'y':>7} {'z max':>6} {'moved':>7} {'at rest':>8}")
+by_id = {}
+for s in poses:
+    by_id.setdefault(s["object_id"], []).append(s)
+for oid, track in sorted(by_id.items()):
+    p0, p1 = track[0]["position"], track[-1]["position"]
+    zmax = max(s["position"][2] for s in track)
+    moved = math.hypot(p1[0] - p0[0], p1[1] - p0[1])
+    print(f"{oid:>11} {p0[0]:7.2f} {p0[1]:7.2f} {p1[0]:7.2f} {p1[1]:7.2f} {zmax:6.2f} {moved:7.2f} "
+          f"{str(track[-1]['at_rest']):>8}")
+
+grids = read("hazard_grid")
+print(f"\n== hazard grid ({len(grids)} received)")
+if grids:
+    g = max(grids, key=lambda s: max(s["force_n"]))  # The grid of the strongest wash.
+    counts = [sum(1 for i in g["index"] if i == k) for k in range(4)]
+    fmax = max(g["force_n"])
+    imax = g["force_n"].index(fmax)
+    nx, cell = g["nx"], g["cell_size_m"]
+    cx = g["origin"][0] + (imax % nx) * cell
+    cy = g["origin"][1] + (imax // nx) * cell
+    print(f"  {g['nx']} x {g['ny']} cells of {cell} m at sim_time {g['sim_time']:.2f} s; "
+          f"thresholds {[round(t) for t in g['thresholds_n']]} N")
+    print(f"  cells per index 0/1/2/3: {counts}; largest force {fmax:.0f} N at "
+          f"({cx:.1f}, {cy:.1f}) m = {math.hypot(cx, cy) / R:.2f} R")
+
+hazards = read("personnel_hazard")
+if hazards:
+    h = hazards[-1]
+    print(f"\n== personnel: {h['person_id']} force {h['force_n']:.0f} N, index {h['index']}, "
+          f"wind at mid height {math.hypot(*h['wind_at_person'][:2]):.1f} m/s")
+
+status = read("server_status")
+if status:
+    s = [x for x in status if x["state"] in ("RUNNING", "DEGRADED")] or status
+    s = s[-1]
+    print(f"\n== server status: state {s['state']}, frame {s['frame']}, {s['frame_rate_hz']:.2f} Hz, "
+          f"realtime fraction {s['realtime_fraction']:.2f} (p99 {s['realtime_fraction_p99']:.2f}), "
+          f"overruns {s['overruns']}, {s['aircraft_count']} aircraft, {s['object_count']} objects, "
+          f"{s['wake_elements']} wake elements, {s['eval_points']} evaluation points, "
+          f"ICD {s['icd_version']}")
+    print(f"   states seen: {' -> '.join(dict.fromkeys(x['state'] for x in status))}")
+
+events = read("event")
+print(f"\n== events ({len(events)})")
+for e in events[-5:]:
+    print(f"  {e['severity']} {e['source_topic']} '{e['key']}': {e.get('detail') or e['message']}")
