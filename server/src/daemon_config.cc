@@ -319,8 +319,7 @@ Status ValidateDaemonConfig(const DaemonConfig& c) {
   if (!c.hazard_thresholds_n.empty()) {
     core::HazardThresholds t;
     for (int i = 0; i < 3; ++i) t.force_n[i] = c.hazard_thresholds_n[i];
-    const std::string e = core::ValidateHazardThresholds(t);
-    if (!e.empty()) return Status::Error("hazard.thresholds_n: " + e);
+    if (Status e = core::ValidateHazardThresholds(t); !e.ok()) return e.WithContext("hazard.thresholds_n");
   }
   if (c.frame_rate_hz > 0.0 && c.frame_rate_hz < 1.0) {
     return Status::Error("frame.rate_hz must be 0 (blade passage) or 1..1000, got " +
