@@ -18,7 +18,7 @@ def read(topic):
         return [json.loads(line) for line in f if line.strip()]
 
 
-poses = read("object_pose")
+poses = [s for s in read("object_pose") if "position" in s]
 print("\n== objects (first and last pose received)")
 print(f"{'object':>11} {'x0':>7} {'y0':>7} {'x':>7} {'y':>7} {'z max':>6} {'moved':>7} {'at rest':>8}")
 by_id = {}
@@ -31,10 +31,15 @@ for oid, track in sorted(by_id.items()):
     print(f"{oid:>11} {p0[0]:7.2f} {p0[1]:7.2f} {p1[0]:7.2f} {p1[1]:7.2f} {zmax:6.2f} {moved:7.2f} "
           f"{str(track[-1]['at_rest']):>8}")
 
-grids = read("hazard_grid")
+grids = [s for s in read("hazard_grid") if "force_n" in s]
+status = [s for s in read("server_status") if "state" in s]
+# The hover ends where the daemon last counted an aircraft (the station then
+# disposes it and its wake fades).
+hover_end = max([s["sim_time"] for s in status if s["aircraft_count"] > 0] or [0.0])
 print(f"\n== hazard grid ({len(grids)} received)")
-if grids:
-    g = max(grids, key=lambda s: max(s["force_n"]))  # The grid of the strongest wash.
+hover = [g for g in grids if g["sim_time"] <= hover_end] or grids
+if hover:
+    g = hover[-1]  # The last grid of the hover.
     counts = [sum(1 for i in g["index"] if i == k) for k in range(4)]
     fmax = max(g["force_n"])
     imax = g["force_n"].index(fmax)
@@ -46,15 +51,14 @@ if grids:
     print(f"  cells per index 0/1/2/3: {counts}; largest force {fmax:.0f} N at "
           f"({cx:.1f}, {cy:.1f}) m = {math.hypot(cx, cy) / R:.2f} R")
 
-hazards = read("personnel_hazard")
+hazards = [s for s in read("personnel_hazard") if "force_n" in s]
 if hazards:
     h = hazards[-1]
     print(f"\n== personnel: {h['person_id']} force {h['force_n']:.0f} N, index {h['index']}, "
           f"wind at mid height {math.hypot(*h['wind_at_person'][:2]):.1f} m/s")
 
-status = read("server_status")
 if status:
-    s = [x for x in status if x["state"] in ("RUNNING", "DEGRADED")] or status
+    s = [x for x in status if x["aircraft_count"] > 0] or status
     s = s[-1]
     print(f"\n== server status: state {s['state']}, frame {s['frame']}, {s['frame_rate_hz']:.2f} Hz, "
           f"realtime fraction {s['realtime_fraction']:.2f} (p99 {s['realtime_fraction_p99']:.2f}), "
@@ -63,7 +67,7 @@ if status:
           f"ICD {s['icd_version']}")
     print(f"   states seen: {' -> '.join(dict.fromkeys(x['state'] for x in status))}")
 
-events = read("event")
+events = [s for s in read("event") if "severity" in s]
 print(f"\n== events ({len(events)})")
 for e in events[-5:]:
     print(f"  {e['severity']} {e['source_topic']} '{e['key']}': {e.get('detail') or e['message']}")

@@ -243,6 +243,7 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
                  &s.batch_velocity);
   s.world->Step(flow, dt);
   const Clock::time_point t2 = Clock::now();
+  const double evaluation_in_world_s = flow.evaluation_s();
   const int extra_at = flow.Finish();
   const Clock::time_point t3 = Clock::now();
 
@@ -319,8 +320,8 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
   out->eval_points = flow.batch_size();
   const Clock::time_point t5 = Clock::now();
   out->timing.wake_s = Seconds(t1 - t0);
-  out->timing.flow_s = Seconds(t3 - t2) + flow.evaluation_s();
-  out->timing.world_s = Seconds(t2 - t1) - flow.evaluation_s();
+  out->timing.flow_s = Seconds(t3 - t2) + evaluation_in_world_s;
+  out->timing.world_s = Seconds(t2 - t1) - evaluation_in_world_s;
   out->timing.hazard_s = Seconds(t4 - t3);
   out->timing.total_s = Seconds(t5 - t0);
 }
