@@ -568,7 +568,7 @@ physics::SiteConfig SiteConfigFor(const SiteLayout& l) {
   c.aircraft_types = {rw::test::Uh60a()};
   c.wake.release_steps_per_convection_step = 0;  // One convection step per frame.
   c.evaluator = physics::SiteEvaluator::kMultipole;
-  c.relative_error = 1e-4;
+  c.relative_error = 1e-3;  // The daemon's default (config/rotorwashd.yaml wake.field_relative_error).
   c.hazard.enabled = true;  // HazardGridSpec, PersonModel, HazardThresholds: config/hazard.yaml's values.
   c.hazard.grid.extent_x_m = l.grid_share_x_m * l.aircraft;
   c.hazard.grid.extent_y_m = l.grid_y_m;
