@@ -64,6 +64,20 @@ struct Station {
     p->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(p);
   }
+  // Waits (up to timeout) until the writer of topic matches a reader (the
+  // daemon's); returns whether it did. Reliable transient-local history
+  // reaches a reader that matches later only at the writer's next heartbeat
+  // (Fast DDS's default period: 3 s), longer than a short test runs.
+  bool WaitMatched(IcdTopic topic, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    dds::PublicationMatchedStatus st;
+    while (std::chrono::steady_clock::now() < end) {
+      w[topic]->get_publication_matched_status(st);
+      if (st.current_count > 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
   template <typename T>
   std::vector<T> TakeAll(IcdTopic topic) {
     std::vector<T> out;
@@ -114,6 +128,8 @@ TEST(DaemonTest, DrivenHoverServesPosesStatusAndEvents) {
     returned = true;
   });
 
+  ASSERT_TRUE(station.WaitMatched(IcdTopic::kObjectSpec, std::chrono::seconds(10)));
+  ASSERT_TRUE(station.WaitMatched(IcdTopic::kAircraftState, std::chrono::seconds(10)));
   // 12 boxes: more instances than Fast DDS's default resource limit (10).
   constexpr int kBoxes = 12;
   for (int i = 0; i < kBoxes; ++i) {
