@@ -5,7 +5,7 @@ passage of sim time); then SIGTERM gives a STOPPING ServerStatus and exit 0
 within 2 s."""
 import time
 
-from station_harness import Harness
+from station_harness import Harness, hover_script_head
 
 h = Harness()
 
@@ -18,17 +18,7 @@ objects = "\n".join(
     " initial_position: [%g, %g, 0.375]}" % (i, m, x, y)
     for i, (m, x, y) in enumerate([(1, 12.27, 0), (5, 0, 12.27), (600, -12.27, 0),
                                    (50, 0, -20), (5, 45, 0)]))
-script = """
-clock: driven
-rate_hz: 20
-lockstep: true
-wait_for_daemon_s: 15
-aircraft:
-  - id: h60
-    type: UH-60A
-    keyframes:
-      - {t: 0, position: [0, 0, %g]}
-steps:
+script = hover_script_head(HUB_Z) + """steps:
   - objects:
 %s
   - wait: {status: RUNNING, timeout_s: 15}
@@ -36,7 +26,7 @@ steps:
   - log: "SIGTERM to the daemon"
   - command: "kill -TERM $(cat daemon.pid)"
   - wait: {status: STOPPING, timeout_s: 5}
-""" % (HUB_Z, objects, SIM_S)
+""" % (objects, SIM_S)
 
 p = h.start_station("crew", script)
 rc = h.wait(p, 120)

@@ -5,7 +5,7 @@ resource limits hold 10 instances per reader and writer: a daemon that does
 not lift them serves 10 objects and drops the others silently.)"""
 import math
 
-from station_harness import Harness
+from station_harness import Harness, hover_script_head
 
 h = Harness()
 
@@ -18,17 +18,7 @@ for i in range(N):
     a = 2 * math.pi * (i % 25) / 25
     lines.append("      - {object_id: crate%03d, shape: BOX, dimensions: [0.5, 0.5, 0.5], mass_kg: 200,"
                  " initial_position: [%.4f, %.4f, 0.25]}" % (i, r * math.cos(a), r * math.sin(a)))
-script = """
-clock: driven
-rate_hz: 20
-lockstep: true
-wait_for_daemon_s: 15
-aircraft:
-  - id: h60
-    type: UH-60A
-    keyframes:
-      - {t: 0, position: [0, 0, 4.572]}
-steps:
+script = hover_script_head() + """steps:
   - objects:
 %s
   - advance: %g

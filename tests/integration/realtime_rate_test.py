@@ -2,23 +2,14 @@
 over one box, publishing at 30 Hz of wall time. Over 10 s of receive time,
 the daemon's published frame rate (ObjectPose frame numbers per second) is
 the UH-60A's blade-passage rate, 4 x 27 rad/s / 2 pi = 17.189 Hz, within 1 %."""
-from station_harness import Harness
+from station_harness import Harness, hover_script_head
 
 h = Harness()
 
 BLADE_PASSAGE_HZ = 4 * 27.0 / (2 * 3.141592653589793)
 WINDOW_S = 10.0
 
-script = """
-clock: realtime
-rate_hz: 30
-wait_for_daemon_s: 15
-aircraft:
-  - id: h60
-    type: UH-60A
-    keyframes:
-      - {t: 0, position: [0, 0, 4.572]}
-steps:
+script = hover_script_head(clock="realtime", rate_hz=30, lockstep=False) + """steps:
   - objects:
       - {object_id: box, shape: BOX, dimensions: [0.75, 0.75, 0.75], mass_kg: 600,
          initial_position: [15, 0, 0.375]}

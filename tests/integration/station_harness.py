@@ -24,6 +24,16 @@ import sys
 import time
 
 
+def hover_script_head(hub_z=4.572, clock="driven", rate_hz=20, lockstep=True):
+    """Returns the head of a station script in which the UH-60A h60 hovers
+    with its hub at hub_z (m) over the origin: clock, rate, lockstep, the
+    wait for the daemon and the aircraft. The caller appends `steps:`."""
+    return ("\nclock: %s\nrate_hz: %g\n%swait_for_daemon_s: 15\n"
+            "aircraft:\n  - id: h60\n    type: UH-60A\n    keyframes:\n"
+            "      - {t: 0, position: [0, 0, %g]}\n"
+            % (clock, rate_hz, "lockstep: true\n" if lockstep else "", hub_z))
+
+
 class Harness:
     def __init__(self):
         if len(sys.argv) != 5:

@@ -26,7 +26,7 @@ import math
 import os
 import subprocess
 
-from station_harness import Harness
+from station_harness import Harness, hover_script_head
 
 h = Harness()
 
@@ -46,17 +46,7 @@ objects = "\n".join(
     "      - {object_id: %s, shape: BOX, dimensions: [0.75, 0.75, 0.75], mass_kg: %g,"
     " friction: 0.6, restitution: 0.2, initial_position: [%.6f, %.6f, 0.375]}" % (i, m, x, y)
     for i, m, (x, y) in BOXES)
-script = """
-clock: driven
-rate_hz: 20
-lockstep: true
-wait_for_daemon_s: 15
-aircraft:
-  - id: h60
-    type: UH-60A
-    keyframes:
-      - {t: 0, position: [0, 0, %g]}
-# A person 28 m out: a PersonnelHazard every frame paces the lockstep.
+script = hover_script_head(HUB_Z) + """# A person 28 m out: a PersonnelHazard every frame paces the lockstep.
 personnel:
   - {person_id: marshal, position: [0, 28, 0], heading_rad: 0}
 steps:
@@ -69,7 +59,7 @@ steps:
   - flow_query: {query_id: fwd, points: %s}
   - flow_query: {query_id: rev, points: %s}
   - advance: 0.5
-""" % (HUB_Z, WARMUP_S, objects, RUN_S, POINTS, POINTS[::-1])
+""" % (WARMUP_S, objects, RUN_S, POINTS, POINTS[::-1])
 
 daemon = h.start_daemon(h.daemon_config(clock="driven", grid_hz=2))
 rc = h.wait(h.start_station("crew", script, extra=["--skip", "wake_geometry"]), 180)
