@@ -165,11 +165,10 @@ TEST(WakeRealtimeTest, FrameStepHoverMatchesFineStep) {
   // neighbouring tip vortices ~0.6 m apart orbit each other at
   // Gamma / (pi d^2) ~ 20 rad/s, which a 0.058 s frame step resolves with
   // omega H ~ 1.1 (Heun's phase error ~(omega H)^3 / 6 ~ 0.2 rad per step).
-  // With the per-segment over-stretch cut of earlier versions the frame
-  // step's kinked filaments lost single segments there and the mean axial
-  // velocity dropped by 10 % (fine 1.875 vs frame 1.683 v_h); the piece cut
-  // (WakeParams::stretch_window_rad) only cuts pieces torn apart, and the
-  // two agree (measured 1.907 vs 1.902 v_h, standard errors 0.010 / 0.013
+  // A cut of single over-stretched segments (a stretch_window_rad of one
+  // azimuth step) would take segments of the frame step's kinked filaments
+  // here; the piece cut (WakeParams::stretch_window_rad) only cuts pieces
+  // torn apart, and the two steps agree (measured 1.907 vs 1.902 v_h, standard errors 0.010 / 0.013
   // v_h). Allow 4.0 combined standard errors (Student t, 6 blocks = 5
   // degrees of freedom, 99 % two-sided) plus 3 % of the fine value for the
   // 5x coarser time step (the disk inflow above differs by 4-5 %), 0.12
@@ -394,8 +393,7 @@ TEST(WakeRealtimeTest, LongRunStaysFiniteAndBounded) {
   std::printf("40 s in 4 m/s wind: cut fine %lld, frame %lld of %lld released\n", cut[0], cut[1],
               released[1]);
   EXPECT_EQ(released[0], released[1]);
-  // With a handful of cuts in either run (measured: 0 and 0 of ~14,000; 0 and 2 with the per-segment cut of
-  // earlier versions) the
+  // With a handful of cuts in either run (measured: 0 and 0 of ~14,000) the
   // Poisson scatter of the fine count is at least that of one event: allow
   // 1.5x plus three standard deviations of max(count, 1), plus the count
   // itself of a "rare" 1e-3 of the released segments.

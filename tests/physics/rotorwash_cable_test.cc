@@ -168,26 +168,19 @@ std::string Describe(const CableRun& r) {
 // 0.4 v_h). 6 deg azimuth steps: the buffeting converges with the step
 // (free-end RMS in this case, 8 s runs: 0.83 / 1.49 / 1.71 / 1.62 m at
 // 18 / 9 / 6 / 4.5 deg), and 6 deg is within 6 % of 4.5 deg at a quarter
-// of its cost. (With the per-segment over-stretch cut of earlier versions,
-// which cut ever more of the root vortices as the step was refined, the
-// still-air RMS fell instead, 1.22 / 0.62 / 0.31 / 0.27 m, and this case
-// gave 0.29 m.) The wake reaches R along the
+// of its cost (a cut of single over-stretched segments, a stretch_window_rad
+// of one step, does not converge: it cuts ever more of the root vortices as
+// the step is refined). The wake reaches R along the
 // ground (TurnsToReach): the flow under the hub is set by the vortices
 // inside ~R of the axis (1.5 R changed the RMS by 8 %, within the run's scatter).
 // Nor is it the once-per-frame flow sample: four frames per blade passage
 // (3 ODE sub-steps each) gave RMS 0.34 m. The root vortices are strained
 // hard near the axis: the over-stretch guard (WakeParams::max_stretch,
 // 36 deg pieces) cuts ~4,300 segments in a run, ~23 % of all released
-// (the breakdown the straight segments cannot follow); the per-segment cut
-// of earlier versions took ~8,400 (45 %), and with no cut the RMS was
-// 1.5 m, so the buffeting is the root vortices', not the guard's.
-// Other set-ups, measured with the per-segment cut of earlier versions
-// (6 deg, root trailers, 3 m/s, 10 s; free-end RMS / max, m): hub
-// 20 ft 0.18 / 0.41; 15 m (out of ground effect) 0.92 / 1.68; hook 0.5 m
-// forward of the hub 0.33 / 0.64; no wind 0.33 / 0.62; hub 15 ft (hook 2 m
-// up, a third of the cable lying on the ground, held by friction) 0.012 /
-// 1.138 (the lying part's fixed offset). Tip vortices only: 0.005 / 0.010
-// at 25 ft, 0.0002 at 15 ft. Wind alone: 0.026 / 0.081.
+// (the breakdown the straight segments cannot follow); with no cut the RMS
+// is 1.5 m, so the buffeting is the root vortices', not the guard's.
+// Tip vortices only: 0.005 / 0.010 m (RMS / max) at 25 ft. Wind alone:
+// 0.026 / 0.081 m.
 CableCase Figure14Case() {
   CableCase k;
   k.hub_m = 7.62;
@@ -228,9 +221,7 @@ TEST(RotorwashCable, Figure14CableDeflectsFarMoreInTheWashThanInTheWindAlone) {
   // (measured 62 x in RMS, 35 x in the maximum: 1.71 / 2.94 m; other
   // realizations of the chaotic inboard wake, wind 2.9 / 3.1 m/s or the hook
   // 1 cm aside, gave RMS 1.10-1.96 m and max 2.27-2.86 m: 40 x and 27 x at
-  // the least. With the per-segment over-stretch cut of earlier versions:
-  // 0.29 / 0.64 m here, 0.23-0.55 / 0.51-1.02 m in those realizations, so
-  // 3 x held with a margin of 2 even then).
+  // the least).
   EXPECT_GT(with.rms, 3.0 * without.rms);
   EXPECT_GT(with.max, 3.0 * without.max);
   // Still a hanging cable: attached (the ball joint's error, ERP-corrected,
