@@ -108,6 +108,9 @@ struct SiteState::Impl {
   std::unique_ptr<World> world;
   std::unique_ptr<core::InducedVelocityEvaluator> wake_evaluator;
   std::unique_ptr<core::InducedVelocityEvaluator> field_evaluator;
+  // wake_evaluator plus the other wakes' segments; its combined set keeps
+  // its capacity between frames.
+  std::unique_ptr<WithExternalSources> wake_with_external;
   core::WakeEnvironment environment;  // Applied at the last Step.
   std::optional<core::HazardGridModel> grid_model;
   std::optional<core::HazardGridState> grid_state;
@@ -121,7 +124,7 @@ struct SiteState::Impl {
   Eigen::Matrix3Xd extra_points;
   Eigen::Matrix3Xd batch_points;
   Eigen::Matrix3Xd batch_velocity;
-  std::vector<ObjectHandle> handles;
+  mutable std::vector<ObjectHandle> handles;  // Scratch of SiteObjects.
   std::vector<PhysicsEvent> physics_events;
   std::vector<int> person_inputs;  // Accepted personnel: input index.
   std::vector<int> query_inputs;   // Accepted queries: input index.

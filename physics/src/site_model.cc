@@ -291,7 +291,8 @@ core::Status ValidateEnvironment(const SiteModel& model, const core::WakeEnviron
   if (!(e.air_density_kg_m3 >= 0.3 && e.air_density_kg_m3 <= 2.0)) {
     return Status::Error("air_density_kg_m3 must be in [0.3, 2], got " + Num(e.air_density_kg_m3));
   }
-  if (!std::isfinite(e.deck_height_m) || std::abs(e.deck_height_m - model.deck_height_m()) > 1e-9) {
+  // 1 um: a station's copy of the deck height may carry rounding.
+  if (!std::isfinite(e.deck_height_m) || std::abs(e.deck_height_m - model.deck_height_m()) > 1e-6) {
     return Status::Error("deck_height_m " + Num(e.deck_height_m) +
                          " m differs from the site's deck height " + Num(model.deck_height_m()) +
                          " m, which is fixed by the site config");

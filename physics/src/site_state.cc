@@ -30,6 +30,7 @@ std::unique_ptr<SiteState> SiteModel::NewState(core::ParallelFor parallel_for) c
     impl->wake_evaluator = std::make_unique<core::MultipoleEvaluator>(mo);
     impl->field_evaluator = std::make_unique<core::MultipoleEvaluator>(mo);
   }
+  impl->wake_with_external = std::make_unique<WithExternalSources>(impl->wake_evaluator.get());
   impl->environment.air_density_kg_m3 = config_.world.air_density_kg_m3;
   impl->environment.deck_height_m = deck_height_m();
   if (config_.hazard.enabled) {
@@ -80,6 +81,25 @@ bool RemoveObject(SiteState& state, std::string_view object_id) {
   World& world = *state.impl().world;
   const ObjectHandle h = world.Find(object_id);
   return h.valid() && world.RemoveObject(h);
+}
+
+void SiteObjects(const SiteState& state, std::vector<ObjectOutput>* out) {
+  const SiteState::Impl& s = state.impl();
+  std::vector<ObjectHandle>& handles = s.handles;
+  s.world->Handles(&handles);
+  out->resize(handles.size());
+  for (size_t i = 0; i < handles.size(); ++i) {
+    ObjectOutput& o = (*out)[i];
+    const ObjectSpec* spec = s.world->Spec(handles[i]);
+    o.object_id = spec->object_id;
+    o.is_cable = spec->shape == ShapeKind::kCable;
+    s.world->Pose(handles[i], &o.pose);
+    if (o.is_cable) {
+      s.world->CableNodes(handles[i], &o.cable_nodes);
+    } else {
+      o.cable_nodes.resize(3, 0);
+    }
+  }
 }
 
 const core::HazardGridState* HazardGrid(const SiteState& state) {

@@ -103,7 +103,8 @@ void CollectSegments(const SiteModel& model, SiteState::Impl& s) {
 // of the frame as frozen external sources.
 void StepWakes(const SiteModel& model, SiteState::Impl& s, double dt) {
   if (s.wakes.size() > 1) CollectSegments(model, s);
-  WithExternalSources evaluator(s.wake_evaluator.get());
+  WithExternalSources& evaluator = *s.wake_with_external;
+  evaluator.set_external(nullptr);
   for (size_t i = 0; i < s.wakes.size(); ++i) {
     WakeSlot& w = *s.wakes[i];
     if (s.wakes.size() > 1) {
@@ -226,6 +227,7 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
       s.world->set_air_density(inputs.environment.air_density_kg_m3);
     }
     s.environment = inputs.environment;
+    s.environment.deck_height_m = model.deck_height_m();  // Validated equal to within 1 um.
   }
 
   // 2-3. Wakes.
@@ -296,20 +298,7 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
   s.world->DrainEvents(&s.physics_events);
   for (const PhysicsEvent& e : s.physics_events) out->events.push_back({"physics", e.object_id, e.message});
   s.physics_events.clear();
-  s.world->Handles(&s.handles);
-  out->objects.resize(s.handles.size());
-  for (size_t i = 0; i < s.handles.size(); ++i) {
-    ObjectOutput& o = out->objects[i];
-    const ObjectSpec* spec = s.world->Spec(s.handles[i]);
-    o.object_id = spec->object_id;
-    o.is_cable = spec->shape == ShapeKind::kCable;
-    s.world->Pose(s.handles[i], &o.pose);
-    if (o.is_cable) {
-      s.world->CableNodes(s.handles[i], &o.cable_nodes);
-    } else {
-      o.cable_nodes.resize(3, 0);
-    }
-  }
+  SiteObjects(state, &out->objects);
   out->frame = s.frames;
   out->sim_time_s = s.time_s;
   out->frame_period_s = dt;

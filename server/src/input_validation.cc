@@ -38,32 +38,14 @@ Status ConvertAircraftState(const physics::SiteModel& model, const rotorwash::Ai
   out->gross_weight_n = in.gross_weight_n();
   out->rotor_speed_rad_s.clear();
   out->rotor_thrust_n.clear();
-  if (!std::isfinite(out->gross_weight_n) || out->gross_weight_n < 0.0) {
-    return Status::Error("gross_weight_n must be finite and >= 0 (0: the type's), got " +
-                         FormatNumber(out->gross_weight_n));
-  }
+  // The site's validator checks the weight, the type and the rotors; a
+  // speed of 0 means the catalog's (the ICD's RotorState has no "unset").
   const core::AircraftType* type = model.FindType(out->type_name);
-  if (type == nullptr) {
-    return Status::Error("unknown type_name \"" + out->type_name + "\" (not in the catalog)");
-  }
-  if (!in.rotors().empty()) {
-    if (in.rotors().size() != type->rotors.size()) {
-      return Status::Error("rotors has " + std::to_string(in.rotors().size()) + " entries, type " +
-                           type->name + " has " + std::to_string(type->rotors.size()) +
-                           " rotors (or send none)");
-    }
-    for (size_t i = 0; i < in.rotors().size(); ++i) {
-      const rotorwash::RotorState& r = in.rotors()[i];
-      if (!std::isfinite(r.rotor_speed_rad_s()) || r.rotor_speed_rad_s() < 0.0 ||
-          !std::isfinite(r.thrust_n()) || r.thrust_n() < 0.0) {
-        return Status::Error("rotors[" + std::to_string(i) +
-                             "] speed and thrust must be finite and >= 0");
-      }
-      out->rotor_speed_rad_s.push_back(r.rotor_speed_rad_s() > 0.0
-                                           ? r.rotor_speed_rad_s()
-                                           : type->rotors[i].rotor_speed_rad_s);
-      out->rotor_thrust_n.push_back(r.thrust_n());
-    }
+  for (size_t i = 0; i < in.rotors().size(); ++i) {
+    const rotorwash::RotorState& r = in.rotors()[i];
+    const bool catalog = r.rotor_speed_rad_s() == 0.0 && type != nullptr && i < type->rotors.size();
+    out->rotor_speed_rad_s.push_back(catalog ? type->rotors[i].rotor_speed_rad_s : r.rotor_speed_rad_s());
+    out->rotor_thrust_n.push_back(r.thrust_n());
   }
   return physics::ValidateAircraftInput(model, *out);
 }
@@ -114,13 +96,7 @@ Status ConvertEnvironment(const physics::SiteModel& model, const std::string& si
   out->wind = V(in.wind());
   out->ship_velocity = V(in.ship_velocity());
   out->air_density_kg_m3 = in.air_density_kg_m3();
-  out->deck_height_m = model.deck_height_m();
-  if (!std::isfinite(in.deck_height_m()) ||
-      std::abs(in.deck_height_m() - model.deck_height_m()) > 1e-6) {
-    return Status::Error("deck_height_m " + FormatNumber(in.deck_height_m()) +
-                         " differs from the site's configured " +
-                         FormatNumber(model.deck_height_m()) + " (files.physics_config)");
-  }
+  out->deck_height_m = in.deck_height_m();
   return physics::ValidateEnvironment(model, *out);
 }
 

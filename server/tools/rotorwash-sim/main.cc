@@ -136,20 +136,6 @@ void WriteCables(std::FILE* f, long long frame, double t, const rw::physics::Fra
   }
 }
 
-// The initial state as frame 0: the world's poses before any step.
-void InitialOutputs(const rw::physics::SiteState& state, rw::physics::FrameOutputs* out) {
-  const rw::physics::World& world = rw::physics::SiteWorld(state);
-  std::vector<rw::physics::ObjectHandle> handles;
-  world.Handles(&handles);
-  out->objects.resize(handles.size());
-  for (size_t i = 0; i < handles.size(); ++i) {
-    rw::physics::ObjectOutput& o = out->objects[i];
-    o.object_id = world.Spec(handles[i])->object_id;
-    world.Pose(handles[i], &o.pose);
-    if (!world.CableNodes(handles[i], &o.cable_nodes)) o.cable_nodes.resize(3, 0);
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -300,7 +286,7 @@ int main(int argc, char** argv) {
     hazard_max.assign(grid->cell_count(), 0.0);
     hazard_max_index.assign(grid->cell_count(), 0);
   }
-  InitialOutputs(*state, &out);
+  rw::physics::SiteObjects(*state, &out.objects);  // Frame 0: the initial state.
   WritePoses(poses, 0, 0.0, out);
   WriteCables(cables, 0, 0.0, out);
   const long long frames = static_cast<long long>(std::ceil(opt.duration_s / dt - 1e-9));

@@ -293,6 +293,10 @@ bool RemoveObject(SiteState& state, std::string_view object_id);
 void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, double dt,
           FrameOutputs* out);
 
+// Fills *out with every live object's state, in slot order (what Step puts
+// in FrameOutputs::objects; before the first Step, the initial states).
+void SiteObjects(const SiteState& state, std::vector<ObjectOutput>* out);
+
 // The hazard grid state (nullptr if the config has no grid): the latest
 // force and index of every cell.
 const core::HazardGridState* HazardGrid(const SiteState& state);
