@@ -141,6 +141,7 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   aircraft_.Collect(driven, now_s, frame_wall_s, frame_sim_end, &inputs_.aircraft,
                     &newly_silent_, &dropped_);
   HandleLifecycle();
+  AddArrivedObjects();
   inputs_.personnel.clear();
   for (const auto& [id, p] : people_) inputs_.personnel.push_back(p);
   inputs_.queries.clear();

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ class Daemon::Impl {
 
   // daemon_inputs.cc: takes every waiting sample of the input topics.
   void TakeInputs(double now_s);
+  // Adds the objects that arrived since the last frame, in object_id order.
+  void AddArrivedObjects();
   // Reports a rejected sample (coalesced).
   void Reject(IcdTopic topic, const std::string& key, const std::string& problem);
 
@@ -66,6 +69,16 @@ class Daemon::Impl {
   std::map<std::string, physics::FlowQueryInput> queries_;
   // Cables whose aircraft is not known yet, with the wall time they came.
   std::vector<std::pair<physics::ObjectSpec, double>> pending_cables_;
+  // Objects accepted since the last frame, by object_id: AddArrivedObjects
+  // adds them at the start of the next frame in object_id order, so a frame
+  // does not depend on the order (or the batches) in which DDS delivered
+  // them. `wire` is the spec to remember against unchanged re-sends (none
+  // for a cable that waited for its aircraft).
+  struct ArrivedObject {
+    physics::ObjectSpec spec;
+    std::optional<rotorwash::ObjectSpec> wire;
+  };
+  std::map<std::string, ArrivedObject> arrived_objects_;
   physics::FrameOutputs out_;
 
   // Driven clock: the sim_time of the site's time 0 (the first aircraft state).

@@ -19,6 +19,18 @@ void Daemon::Impl::Reject(IcdTopic topic, const std::string& key, const std::str
         "rejected, sample dropped: " + problem);
 }
 
+void Daemon::Impl::AddArrivedObjects() {
+  for (const auto& [id, o] : arrived_objects_) {  // std::map: object_id order.
+    core::Status st = physics::UpsertObject(*model_, *state_, o.spec);
+    if (!st.ok()) {
+      Reject(IcdTopic::kObjectSpec, id, st.message());
+    } else if (o.wire) {
+      object_specs_[id] = *o.wire;
+    }
+  }
+  arrived_objects_.clear();
+}
+
 void Daemon::Impl::TakeInputs(double now_s) {
   SampleMeta meta;
   {
@@ -55,6 +67,7 @@ void Daemon::Impl::TakeInputs(double now_s) {
         if (meta.disposed) {
           physics::RemoveObject(*state_, meta.key);
           object_specs_.erase(meta.key);
+          arrived_objects_.erase(meta.key);
         }
         continue;
       }
@@ -66,18 +79,16 @@ void Daemon::Impl::TakeInputs(double now_s) {
         pending_cables_.emplace_back(spec, now_s);
         continue;
       }
-      if (st.ok()) st = physics::UpsertObject(*model_, *state_, spec);
       if (st.ok()) {
-        object_specs_[meta.key] = s;
+        arrived_objects_[meta.key] = ArrivedObject{spec, s};  // Added at the next frame.
       } else {
         Reject(IcdTopic::kObjectSpec, meta.key, st.message());
       }
     }
     for (auto it = pending_cables_.begin(); it != pending_cables_.end();) {
       if (aircraft_.Known(it->first.attached_to)) {
-        core::Status st = physics::UpsertObject(*model_, *state_, it->first);
-        if (!st.ok()) Reject(IcdTopic::kObjectSpec, it->first.object_id, st.message());
         // (Not remembered in object_specs_: a re-send of it is applied again.)
+        arrived_objects_[it->first.object_id] = ArrivedObject{it->first, std::nullopt};
         it = pending_cables_.erase(it);
       } else if (now_s - it->second > kCableGraceS) {
         Reject(IcdTopic::kObjectSpec, it->first.object_id,
