@@ -97,3 +97,8 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+# rotorwash-sim --site-config and the driven-clock daemon give the same poses
+# bit for bit (domains 161..180 are the second block of test domain ids).
+if(TARGET rotorwash-sim)
+  rw_station_test(sim_daemon_agree 161 120 NEEDS_DAEMON)
+endif()
