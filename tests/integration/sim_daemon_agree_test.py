@@ -111,6 +111,16 @@ sim = subprocess.run([os.path.join(h.bin_dir, "rotorwash-sim"), "--site-config",
                      capture_output=True, text=True, env=h.env)
 h.check(sim.returncode == 0, "rotorwash-sim --site-config ran (%s)" % sim.stderr.strip()[-300:])
 
+# A flag the site config decides is refused, naming both (exit 2).
+clash = subprocess.run([os.path.join(h.bin_dir, "rotorwash-sim"), "--site-config", h.path("daemon.yaml"),
+                        "--aircraft", "UH-60A", "--hub", "0,0,%g" % HUB_Z, "--objects", objects_yaml,
+                        "--duration", "1", "--out", h.path("clash"), "--physics",
+                        os.path.join(config_dir, "physics.yaml")],
+                       capture_output=True, text=True, env=h.env)
+h.check(clash.returncode == 2 and "--physics cannot be combined with --site-config" in clash.stderr,
+        "--site-config with --physics exits 2 naming both (exit %d: %s)"
+        % (clash.returncode, clash.stderr.strip()[-200:]))
+
 
 def read_csv(name):
     try:
