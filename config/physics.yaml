@@ -26,6 +26,8 @@ added_mass_coefficient: 0.5      # Added mass C_a rho V of rigid bodies, 0..5 (0
 rest_speed_m_s: 0.05             # Speed below which a body may be at rest (m/s), > 0.
 rest_angular_speed_rad_s: 0.1    # Angular speed below which a body may be at rest (rad/s), > 0.
 rest_time_s: 0.5                 # Time below both before at_rest is reported (s), >= 0.
+sleep_load_fraction: 0.01        # An object at rest sleeps (frozen, costs nothing) until a body's load
+                                 # changes by more than this fraction of its weight, 0..1 (0: never).
 max_speed_m_s: 150.0             # Guard: a faster body is reset (m/s), > 0.
 max_angular_speed_rad_s: 1000.0  # Guard: a faster-spinning body is reset (rad/s), > 0.
 max_consecutive_resets: 10       # Frames in a row a body may be reset before it is removed, >= 0.

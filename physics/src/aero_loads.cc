@@ -31,70 +31,81 @@ void WorldImpl::ApplyBuoyancy(Object& o) {
   dBodyAddForce(o.bodies[0], f.x(), f.y(), f.z());
 }
 
+ElementLoad WorldImpl::AeroElementLoad(const Object& o, size_t k) const {
+  const AeroElement& e = o.elements[k];
+  ElementLoad load;
+  dBodyID b = o.bodies[e.body];
+  const Matrix3d r = ToMat(dBodyGetRotation(b));
+  dVector3 x, vp;
+  dBodyGetRelPointPos(b, e.point.x(), e.point.y(), e.point.z(), x);
+  dBodyGetRelPointVel(b, e.point.x(), e.point.y(), e.point.z(), vp);
+  load.point = ToVec(x);
+  const Vector3d rel = air_.col(o.point_offset + static_cast<int>(k)) - ToVec(vp);
+  const double speed = rel.norm();
+  if (!(speed > 1e-9)) return load;
+  load.active = true;
+  const Vector3d d = rel / speed;
+  const double qa = 0.5 * rho_ * speed * speed * e.area;
+  switch (e.kind) {
+    case ElementKind::kPanel: {
+      const Vector3d n = r * e.axis;
+      const double sin_iota = std::clamp(-n.dot(d), -1.0, 1.0);
+      const double iota = std::asin(sin_iota);
+      const core::AeroCoefficients c =
+          e.sharp_edged ? core::SharpEdgedFaceCoefficients(o.aero_model, iota)
+                        : core::FacePanelCoefficients(o.aero_model, iota);
+      // Lift pushes into the face, perpendicular to the wind; at grazing
+      // incidence that is -n exactly.
+      Vector3d lift = -n - sin_iota * d;
+      const double ln = lift.norm();
+      lift = ln > 1e-12 ? Vector3d(lift / ln) : Vector3d::Zero();
+      load.force = qa * GroundExposure(n, load.point) * (c.cd * d + c.cl * lift);
+      break;
+    }
+    case ElementKind::kCableSegment: {
+      const Vector3d axis = r * e.axis;
+      const double cos_phi = std::clamp(axis.dot(d), -1.0, 1.0);
+      const core::AeroCoefficients c =
+          core::CrossFlowCylinderCoefficients(o.aero_model, std::acos(cos_phi));
+      // The normal force acts along the wind's component normal to the axis.
+      Vector3d normal = d - cos_phi * axis;
+      const double nn = normal.norm();
+      Vector3d lift = Vector3d::Zero();
+      if (nn > 1e-12) {
+        normal /= nn;
+        lift = normal - normal.dot(d) * d;
+        const double ln = lift.norm();
+        lift = ln > 1e-12 ? Vector3d(lift / ln) : Vector3d::Zero();
+      }
+      load.force = qa * (c.cd * d + c.cl * lift);
+      break;
+    }
+    case ElementKind::kTable: {
+      const Vector3d db = r.transpose() * d;
+      const double alpha = std::atan2(db.z(), db.x());
+      const double beta = std::asin(std::clamp(db.y(), -1.0, 1.0));
+      const core::AeroCoefficients c = core::InterpolateAeroTable(*o.spec.aero.table, alpha, beta);
+      Vector3d lift_b = db.cross(Vector3d::UnitY());
+      const double ln = lift_b.norm();
+      lift_b = ln > 1e-12 ? Vector3d(lift_b / ln) : Vector3d::Zero();
+      load.force = qa * (c.cd * d + c.cl * (r * lift_b));
+      load.torque = qa * o.ref_length * c.cm * (r * Vector3d::UnitY());
+      load.has_torque = true;
+      break;
+    }
+  }
+  return load;
+}
+
 void WorldImpl::ApplyAero(Object& o) {
   if (!o.aero_ok) return;
   for (size_t k = 0; k < o.elements.size(); ++k) {
-    const AeroElement& e = o.elements[k];
-    dBodyID b = o.bodies[e.body];
-    const Matrix3d r = ToMat(dBodyGetRotation(b));
-    dVector3 x, vp;
-    dBodyGetRelPointPos(b, e.point.x(), e.point.y(), e.point.z(), x);
-    dBodyGetRelPointVel(b, e.point.x(), e.point.y(), e.point.z(), vp);
-    const Vector3d rel = air_.col(o.point_offset + static_cast<int>(k)) - ToVec(vp);
-    const double speed = rel.norm();
-    if (!(speed > 1e-9)) continue;
-    const Vector3d d = rel / speed;
-    const double qa = 0.5 * rho_ * speed * speed * e.area;
-    Vector3d f = Vector3d::Zero();
-    switch (e.kind) {
-      case ElementKind::kPanel: {
-        const Vector3d n = r * e.axis;
-        const double sin_iota = std::clamp(-n.dot(d), -1.0, 1.0);
-        const double iota = std::asin(sin_iota);
-        const core::AeroCoefficients c =
-            e.sharp_edged ? core::SharpEdgedFaceCoefficients(o.aero_model, iota)
-                          : core::FacePanelCoefficients(o.aero_model, iota);
-        // Lift pushes into the face, perpendicular to the wind; at grazing
-        // incidence that is -n exactly.
-        Vector3d lift = -n - sin_iota * d;
-        const double ln = lift.norm();
-        lift = ln > 1e-12 ? Vector3d(lift / ln) : Vector3d::Zero();
-        f = qa * GroundExposure(n, ToVec(x)) * (c.cd * d + c.cl * lift);
-        break;
-      }
-      case ElementKind::kCableSegment: {
-        const Vector3d axis = r * e.axis;
-        const double cos_phi = std::clamp(axis.dot(d), -1.0, 1.0);
-        const core::AeroCoefficients c =
-            core::CrossFlowCylinderCoefficients(o.aero_model, std::acos(cos_phi));
-        // The normal force acts along the wind's component normal to the axis.
-        Vector3d normal = d - cos_phi * axis;
-        const double nn = normal.norm();
-        Vector3d lift = Vector3d::Zero();
-        if (nn > 1e-12) {
-          normal /= nn;
-          lift = normal - normal.dot(d) * d;
-          const double ln = lift.norm();
-          lift = ln > 1e-12 ? Vector3d(lift / ln) : Vector3d::Zero();
-        }
-        f = qa * (c.cd * d + c.cl * lift);
-        break;
-      }
-      case ElementKind::kTable: {
-        const Vector3d db = r.transpose() * d;
-        const double alpha = std::atan2(db.z(), db.x());
-        const double beta = std::asin(std::clamp(db.y(), -1.0, 1.0));
-        const core::AeroCoefficients c = core::InterpolateAeroTable(*o.spec.aero.table, alpha, beta);
-        Vector3d lift_b = db.cross(Vector3d::UnitY());
-        const double ln = lift_b.norm();
-        lift_b = ln > 1e-12 ? Vector3d(lift_b / ln) : Vector3d::Zero();
-        f = qa * (c.cd * d + c.cl * (r * lift_b));
-        const Vector3d torque = qa * o.ref_length * c.cm * (r * Vector3d::UnitY());
-        dBodyAddTorque(b, torque.x(), torque.y(), torque.z());
-        break;
-      }
-    }
-    dBodyAddForceAtPos(b, f.x(), f.y(), f.z(), x[0], x[1], x[2]);
+    const ElementLoad l = AeroElementLoad(o, k);
+    if (!l.active) continue;
+    dBodyID b = o.bodies[o.elements[k].body];
+    if (l.has_torque) dBodyAddTorque(b, l.torque.x(), l.torque.y(), l.torque.z());
+    dBodyAddForceAtPos(b, l.force.x(), l.force.y(), l.force.z(), l.point.x(), l.point.y(),
+                       l.point.z());
   }
 }
 

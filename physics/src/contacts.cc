@@ -13,6 +13,15 @@ void WorldImpl::NearCallback(void* data, dGeomID g1, dGeomID g2) {
   const uintptr_t t2 = reinterpret_cast<uintptr_t>(dGeomGetData(g2));
   if (t1 == t2) return;  // Ground with ground, or links of one cable.
   if (t1 == 0 && t2 == 0) return;
+  // Sleeping objects and the ground do not interact; an awake object wakes a
+  // sleeping one it touches.
+  Object* o1 = t1 != 0 ? &w->objects_[t1 - 1] : nullptr;
+  Object* o2 = t2 != 0 ? &w->objects_[t2 - 1] : nullptr;
+  const bool awake1 = o1 != nullptr && !o1->asleep;
+  const bool awake2 = o2 != nullptr && !o2->asleep;
+  if (!awake1 && !awake2) return;
+  if (o1 != nullptr && o1->asleep) w->Wake(*o1);
+  if (o2 != nullptr && o2->asleep) w->Wake(*o2);
   dBodyID b1 = dGeomGetBody(g1);
   dBodyID b2 = dGeomGetBody(g2);
   // Ground has no material of its own: an object-ground contact takes the

@@ -75,7 +75,12 @@ void WorldImpl::Destroy(Object& o) {
   o.bodies.clear();
   o.hook = nullptr;
   o.live = false;
+  o.asleep = false;
   o.generation = o.generation + 1 == 0 ? 1 : o.generation + 1;
+  // Whatever rested on it may have lost its support.
+  for (Object& other : objects_) {
+    if (other.live) Wake(other);
+  }
 }
 
 bool WorldImpl::Remove(ObjectHandle h) {

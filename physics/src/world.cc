@@ -36,7 +36,7 @@ WorldImpl::WorldImpl(const WorldParams& p) : params_(p), rho_(p.air_density_kg_m
   dWorldSetQuickStepNumIterations(world_, p.quick_step_iterations);
   dWorldSetContactSurfaceLayer(world_, p.contact_surface_layer_m);
   dWorldSetContactMaxCorrectingVel(world_, p.contact_max_correcting_vel_m_s);
-  dWorldSetAutoDisableFlag(world_, 0);  // at_rest is reported, never frozen.
+  dWorldSetAutoDisableFlag(world_, 0);  // Objects are put to sleep by sleep.cc, not by ODE.
   const GroundParams& g = p.ground;
   if (g.finite_deck) {
     dGeomID deck = dCreateBox(space_, g.deck_size_m.x(), g.deck_size_m.y(), g.deck_thickness_m);
@@ -82,11 +82,22 @@ void WorldImpl::Step(core::FlowField& flow, double dt) {
     SaveGood(o);
   }
   SampleFlow(flow, time_s_);
+  for (Object& o : objects_) {
+    if (o.live) CheckSleeper(o);
+  }
   for (int s = 0; s < n; ++s) {
-    if (s > 0 && params_.flow_every_substep) SampleFlow(flow, time_s_ + s * h);
+    if (s > 0 && params_.flow_every_substep) {
+      SampleFlow(flow, time_s_ + s * h);
+      for (Object& o : objects_) {
+        if (o.live) CheckSleeper(o);
+      }
+    }
     const double t_in = s * h;
+    // Contacts first: an awake body touching a sleeping one wakes it
+    // (NearCallback) before the loads of this sub-step are applied.
+    CollideSpace(space_, this, &NearCallback);
     for (Object& o : objects_) {
-      if (!o.live || o.remove_pending) continue;
+      if (!o.live || o.remove_pending || o.asleep) continue;
       ApplyAero(o);
       ApplyBuoyancy(o);
       if (o.hook != nullptr) {
@@ -97,7 +108,6 @@ void WorldImpl::Step(core::FlowField& flow, double dt) {
         }
       }
     }
-    CollideSpace(space_, this, &NearCallback);
     if (params_.quick_step) {
       dWorldQuickStep(world_, h);
     } else {
@@ -105,7 +115,7 @@ void WorldImpl::Step(core::FlowField& flow, double dt) {
     }
     dJointGroupEmpty(contacts_);
     for (Object& o : objects_) {
-      if (o.live && !o.remove_pending) Guard(o);
+      if (o.live && !o.remove_pending && !o.asleep) Guard(o);
     }
   }
   bool removed = false;
@@ -125,7 +135,15 @@ void WorldImpl::Step(core::FlowField& flow, double dt) {
       }
     }
     o.rest_timer = still ? o.rest_timer + dt : 0.0;
+    if (!o.asleep) o.awake_timer += dt;
     o.at_rest = o.rest_timer >= params_.rest_time_s;
+    if (!still) {
+      o.rest_anchor.resize(o.bodies.size());
+      for (size_t i = 0; i < o.bodies.size(); ++i) {
+        o.rest_anchor[i] = ToVec(dBodyGetPosition(o.bodies[i]));
+      }
+    }
+    if (MaySleep(o)) Sleep(o);
   }
   if (removed) Relayout();
   time_s_ += dt;
@@ -207,6 +225,11 @@ core::Status World::RestoreState(const WorldSnapshot& snapshot) { return impl_->
 double World::time_s() const { return impl_->time_s_; }
 long long World::frames() const { return impl_->frames_; }
 int World::control_point_count() const { return impl_->point_count_; }
+int World::asleep_count() const {
+  int n = 0;
+  for (const Object& o : impl_->objects_) n += (o.live && o.asleep) ? 1 : 0;
+  return n;
+}
 const WorldParams& World::params() const { return impl_->params_; }
 
 }  // namespace rw::physics

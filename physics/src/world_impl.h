@@ -7,6 +7,7 @@
 //   object_slots.cc   adding and removing objects (generational slots)
 //   flow_sampling.cc  the per-frame flow batch and the pressure-gradient force
 //   aero_loads.cc     aerodynamic loads and buoyancy
+//   sleep.cc          freezing objects at rest under a steady load, and waking them
 //   guards.cc         resets and removal of objects whose state goes bad
 //   contacts.cc       contact generation (ODE near callback)
 //   world.cc          the ground, stepping and the World facade
@@ -48,6 +49,21 @@ struct BodyState {
   Quaterniond q;
 };
 
+// The aerodynamic load of one control point (site frame): the force at
+// point, plus a pure torque for table-driven bodies. active: false when the
+// relative wind is negligible (no load).
+struct ElementLoad {
+  bool active = false;
+  bool has_torque = false;
+  Vector3d point{0, 0, 0};
+  Vector3d force{0, 0, 0};
+  Vector3d torque{0, 0, 0};
+};
+
+// The net load (force, then torque about the centre of mass; site frame) of
+// one body.
+using Wrench = Eigen::Matrix<double, 6, 1>;
+
 // One slot of the world: an object's spec (its model, fixed once added) and
 // its ODE bodies and per-frame state.
 struct Object {
@@ -77,6 +93,19 @@ struct Object {
   Vector3d fluid_force{0, 0, 0};      // rho V Du/Dt (N, site frame), held between samples.
   double rest_timer = 0.0;
   bool at_rest = false;
+  // Asleep (sleep.cc): at rest, its ODE bodies disabled, until the load
+  // changes by more than WorldParams::sleep_load_fraction of its weight from
+  // sleep_load (per body) or an awake body touches it.
+  bool asleep = false;
+  std::vector<Wrench> sleep_load;
+  // Body positions at the end of the last frame the object was not still:
+  // an object that creeps (moves more than a tenth of rest_speed_m_s times
+  // its time at rest) does not fall asleep.
+  std::vector<Vector3d> rest_anchor;
+  // Time (s) awake since it was last woken: it may fall asleep again only
+  // after rest_time_s awake, so that a body the new load starts moving
+  // slowly is not frozen before it reaches the rest speed.
+  double awake_timer = 0.0;
   bool aero_ok = true;               // Air samples finite this frame.
   bool reset_this_frame = false;
   bool remove_pending = false;
@@ -149,6 +178,7 @@ class WorldImpl {
   void UpdateFluidForce(Object& o, double t);
   // aero_loads.cc
   void ApplyAero(Object& o);
+  ElementLoad AeroElementLoad(const Object& o, size_t k) const;
   void ApplyBuoyancy(Object& o);
   // Returns a rigid body's translational inertia (kg): its mass plus the
   // added mass C_a rho V (WorldParams::added_mass_coefficient), which has
@@ -160,6 +190,12 @@ class WorldImpl {
   // Returns the height (m) of the landing surface below p (world.cc).
   double SurfaceHeightBelow(const Vector3d& p) const;
   double GroundExposure(const Vector3d& n, const Vector3d& p) const;  // aero_loads.cc
+  // sleep.cc
+  void BodyLoads(const Object& o, std::vector<Wrench>* loads) const;
+  bool MaySleep(const Object& o) const;
+  void Sleep(Object& o);
+  void Wake(Object& o);
+  void CheckSleeper(Object& o);
   // guards.cc
   void Guard(Object& o);
   void SaveGood(Object& o);

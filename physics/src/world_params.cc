@@ -50,6 +50,10 @@ core::Status ValidateWorldParams(const WorldParams& p) {
   if (Status s = positive(p.rest_speed_m_s, "rest_speed_m_s"); !s.ok()) return s;
   if (Status s = positive(p.rest_angular_speed_rad_s, "rest_angular_speed_rad_s"); !s.ok()) return s;
   if (Status s = non_negative(p.rest_time_s, "rest_time_s"); !s.ok()) return s;
+  if (!std::isfinite(p.sleep_load_fraction) || p.sleep_load_fraction < 0.0 ||
+      p.sleep_load_fraction > 1.0) {
+    return fail("sleep_load_fraction", "must be in [0, 1]");
+  }
   if (Status s = positive(p.max_speed_m_s, "max_speed_m_s"); !s.ok()) return s;
   if (Status s = positive(p.max_angular_speed_rad_s, "max_angular_speed_rad_s"); !s.ok()) return s;
   if (p.max_consecutive_resets < 0) return fail("max_consecutive_resets", "must be >= 0");

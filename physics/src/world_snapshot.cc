@@ -35,6 +35,13 @@ void WorldImpl::Save(WorldSnapshot* s) const {
                                    o.probe_valid ? 1.0 : 0.0, o.probe_t, o.probe_u.x(),
                                    o.probe_u.y(), o.probe_u.z(), o.probe_x.x(),
                                    o.probe_x.y(), o.probe_x.z()});
+    s->data.push_back(static_cast<double>(o.rest_anchor.size()));
+    for (const Vector3d& a : o.rest_anchor) s->data.insert(s->data.end(), {a.x(), a.y(), a.z()});
+    s->data.push_back(o.awake_timer);
+    s->data.push_back(o.asleep ? 1.0 : 0.0);
+    if (o.asleep) {
+      for (const Wrench& w : o.sleep_load) s->data.insert(s->data.end(), w.data(), w.data() + 6);
+    }
   }
 }
 
@@ -72,6 +79,26 @@ core::Status WorldImpl::Restore(const WorldSnapshot& s) {
     o.probe_u = Vector3d(d[k + 5], d[k + 6], d[k + 7]);
     o.probe_x = Vector3d(d[k + 8], d[k + 9], d[k + 10]);
     k += 11;
+    o.rest_anchor.resize(static_cast<size_t>(d[k++]));
+    for (Vector3d& a : o.rest_anchor) {
+      a = Vector3d(d[k], d[k + 1], d[k + 2]);
+      k += 3;
+    }
+    o.awake_timer = d[k++];
+    o.asleep = d[k++] != 0.0;
+    o.sleep_load.clear();
+    if (o.asleep) {
+      for (size_t b = 0; b < o.bodies.size(); ++b, k += 6) {
+        o.sleep_load.push_back(Wrench(Eigen::Map<const Wrench>(&d[k])));
+      }
+    }
+    for (dBodyID b : o.bodies) {
+      if (o.asleep) {
+        dBodyDisable(b);
+      } else {
+        dBodyEnable(b);
+      }
+    }
   }
   time_s_ = s.time_s;
   frames_ = s.frames;

@@ -44,6 +44,7 @@ const std::vector<Key<WorldParams>>& WorldKeys() {
       {"rest_speed_m_s", &WorldParams::rest_speed_m_s},
       {"rest_angular_speed_rad_s", &WorldParams::rest_angular_speed_rad_s},
       {"rest_time_s", &WorldParams::rest_time_s},
+      {"sleep_load_fraction", &WorldParams::sleep_load_fraction},
       {"max_speed_m_s", &WorldParams::max_speed_m_s},
       {"max_angular_speed_rad_s", &WorldParams::max_angular_speed_rad_s},
       {"max_consecutive_resets", &WorldParams::max_consecutive_resets},

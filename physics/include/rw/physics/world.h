@@ -118,6 +118,16 @@ struct WorldParams {
   double rest_speed_m_s = 0.05;      // Speed (m/s) below which a body may be at rest.
   double rest_angular_speed_rad_s = 0.1;  // Angular speed (rad/s) below which a body may be at rest.
   double rest_time_s = 0.5;          // Time (s) below both thresholds before at_rest is reported.
+  // Sleeping: an object at rest (at_rest, not on a hook) is frozen, its ODE
+  // bodies disabled (no solver rows, contacts or sub-step loads), and its
+  // pose and zero velocity held, until the aerodynamic load on one of its
+  // bodies (force, or torque about its centre of mass) differs from the
+  // load it fell asleep under by more than this fraction of the body's
+  // weight (torque: times its reference length, a cable link's length), or
+  // an awake body touches it, or an object is removed. 0 disables sleeping.
+  // 0.01: a 1 % change of a resting body's load moves it by less than the
+  // contact's compliance unless it was within 1 % of sliding or tipping.
+  double sleep_load_fraction = 0.01;
   double max_speed_m_s = kDefaultMaxObjectSpeed;  // Speed bound (m/s) of the guard.
   double max_angular_speed_rad_s = 1000.0;        // Angular speed bound (rad/s) of the guard.
   int max_consecutive_resets = 10;   // Frames in a row an object may be reset before it is removed.
@@ -243,6 +253,8 @@ class World {
   long long frames() const;
   // Returns the number of aerodynamic control points (flow samples per batch).
   int control_point_count() const;
+  // Number of objects asleep (WorldParams::sleep_load_fraction).
+  int asleep_count() const;
   // Returns the parameters.
   const WorldParams& params() const;
 
