@@ -14,6 +14,8 @@ packages=(
   python3 iproute2
   cyclonedds-dev cyclonedds-tools   # the other-vendor station of the integration tests
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
+  libncurses-dev libcpp-httplib-dev  # rotorwash-station's terminal and web views
+  chromium  # headless, for the web view's browser test (tests/integration/station_web_test.py)
 )
 
 missing=()

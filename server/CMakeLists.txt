@@ -47,3 +47,25 @@ foreach(main ${RW_TOOL_MAINS})
     target_link_libraries(${tool_name} PRIVATE ${tool_name}-lib)
   endif()
 endforeach()
+
+# rotorwash-station's live views: ncurses (the terminal view), cpp-httplib (the
+# web view) and the web view's page, web/index.html, compiled in as a string
+# (web_page.cc in the build tree).
+if(TARGET rotorwash-station-lib)
+  set(CURSES_NEED_NCURSES TRUE)
+  find_package(Curses REQUIRED)
+  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  set(rw_station_page ${CMAKE_CURRENT_SOURCE_DIR}/tools/rotorwash-station/web/index.html)
+  set(rw_station_page_cc ${CMAKE_CURRENT_BINARY_DIR}/rotorwash-station/web_page.cc)
+  add_custom_command(
+    OUTPUT ${rw_station_page_cc}
+    COMMAND ${CMAKE_COMMAND} -DIN=${rw_station_page} -DOUT=${rw_station_page_cc}
+            -DNAMESPACE=rw::station -DSYMBOL=kWebPageTemplate
+            -P ${PROJECT_SOURCE_DIR}/cmake/RwEmbedText.cmake
+    DEPENDS ${rw_station_page} ${PROJECT_SOURCE_DIR}/cmake/RwEmbedText.cmake
+    COMMENT "Embedding rotorwash-station's web page"
+    VERBATIM)
+  target_sources(rotorwash-station-lib PRIVATE ${rw_station_page_cc})
+  target_include_directories(rotorwash-station-lib PRIVATE ${CURSES_INCLUDE_DIRS})
+  target_link_libraries(rotorwash-station-lib PUBLIC ${CURSES_LIBRARIES} PkgConfig::CPP_HTTPLIB)
+endif()

@@ -6,6 +6,7 @@
 // Usage:
 //   rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
+//                     [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]
 //   rotorwash-station check SCRIPT.yaml
 //   --record        write DIR/<topic>.jsonl per topic, DIR/station.jsonl (the
 //                   player's steps) and DIR/summary.json (recorder.h)
@@ -14,6 +15,10 @@
 //                   (RW_DDS_PROFILE, else config/dds/loopback.xml)
 //   --record-inputs also read and record the input topics (what other stations write)
 //   --skip          topics not written to files (still counted), e.g. wake_geometry
+//   --view          the terminal view (views.h): auto (default: redrawn in place
+//                   on a terminal, plain lines otherwise), screen, plain, none
+//   --web           serve the web view on PORT (0: any free port; the address
+//                   goes to stderr); --web-bind the address (default 127.0.0.1)
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command
@@ -22,6 +27,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <unistd.h>
@@ -30,8 +36,10 @@
 #include "player.h"
 #include "recorder.h"
 #include "rw/server/dds_profile.h"
+#include "live_model.h"
 #include "script.h"
 #include "station_dds.h"
+#include "views.h"
 
 namespace {
 
@@ -42,6 +50,7 @@ constexpr int kExitBadInput = 2;
 const char* kUsage =
     "usage: rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N] [--dds-profile FILE]\n"
     "                         [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
+    "                         [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]\n"
     "       rotorwash-station check SCRIPT.yaml\n";
 
 std::atomic<bool> g_stop{false};
@@ -84,6 +93,8 @@ int main(int argc, char** argv) {
   uint32_t domain = 0;
   bool record_inputs = false;
   std::vector<std::string> skip;
+  rw::station::ViewOptions views_options;
+  bool view_given = false, web_bind_given = false;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string* out) {
@@ -105,6 +116,25 @@ int main(int argc, char** argv) {
     } else if (a == "--skip") {
       if (!value(&v)) return BadInput("--skip needs topic names");
       for (const auto& t : SplitCommas(v)) skip.push_back(t.rfind("rotorwash/", 0) == 0 ? t.substr(10) : t);
+    } else if (a == "--view") {
+      if (!value(&v)) return BadInput("--view needs auto, screen, plain or none");
+      if (!rw::station::ParseTerminalMode(v, &views_options.terminal)) {
+        return BadInput("--view: \"" + v + "\" is not auto, screen, plain or none");
+      }
+      view_given = true;
+    } else if (a == "--web") {
+      if (!value(&v)) return BadInput("--web needs a port");
+      char* end = nullptr;
+      const long port = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || port < 0 || port > 65535) {
+        return BadInput("--web: \"" + v + "\" is not a port (0..65535; 0: any free port)");
+      }
+      views_options.web_port = static_cast<int>(port);
+    } else if (a == "--web-bind") {
+      if (!value(&views_options.web_bind) || views_options.web_bind.empty()) {
+        return BadInput("--web-bind needs an address");
+      }
+      web_bind_given = true;
     } else if (!a.empty() && a[0] == '-') {
       return BadInput("unknown option " + a);
     } else if (script_path.empty()) {
@@ -114,9 +144,11 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty())) {
+  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || view_given ||
+                             views_options.web_port >= 0 || web_bind_given)) {
     return BadInput("check takes only the script");
   }
+  if (web_bind_given && views_options.web_port < 0) return BadInput("--web-bind needs --web PORT");
 
   auto script = rw::station::LoadScript(script_path);
   if (!script.ok()) {
@@ -147,6 +179,19 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
 
+  // The live views; stopped (the terminal restored) before the summary.
+  rw::station::LiveModel live;
+  if (script.value().clock == rw::station::ClockMode::kDriven) {
+    const auto span = rw::station::PlannedSimSpan(script.value());
+    live.SetProgressPlan(span.first, span.second);
+  }
+  auto views = rw::station::StartViews(&live, views_options);
+  if (!views.ok()) {
+    std::fprintf(stderr, "rotorwash-station: %s\n", views.message().c_str());
+    recorder.value()->WriteSummary(kExitRuntime, views.message());
+    return kExitRuntime;
+  }
+
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
@@ -158,8 +203,10 @@ int main(int argc, char** argv) {
     options.domain_id = domain;
     options.record_inputs = record_inputs;
     options.writer_qos = script.value().writer_qos;
+    options.live = &live;
     auto dds = rw::station::StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
+      views.value().reset();
       std::fprintf(stderr, "rotorwash-station: %s\n", dds.message().c_str());
       recorder.value()->WriteSummary(kExitRuntime, dds.message());
       return kExitRuntime;
@@ -172,14 +219,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "rotorwash-station: %s\n", message.c_str());
     }
     if (!player.crashed()) player.DisposeOwn();
+    live.SetFinished();
     if (player.crashed()) {
-      // A crashing station: nothing is disposed or unregistered.
+      // A crashing station: nothing is disposed or unregistered (the
+      // terminal is restored).
+      views.value().reset();
       recorder.value()->WriteSummary(exit_code, "crashed on purpose");
       std::fflush(nullptr);
       _exit(exit_code);
     }
-    // dds goes out of scope here: the entities are deleted before the
-    // recorder closes its files.
+    // The views stop before the DDS entities that feed them are deleted
+    // (the web view's clients see the end); dds goes out of scope here: the
+    // entities are deleted before the recorder closes its files.
+    views.value().reset();
   }
   recorder.value()->WriteSummary(exit_code, message);
   return exit_code;

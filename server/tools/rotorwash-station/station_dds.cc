@@ -121,6 +121,7 @@ struct StationDds::Impl {
   std::map<InputTopic, dds::DataWriter*> writers;
   std::vector<std::unique_ptr<dds::DataReaderListener>> reader_listeners;
   std::vector<std::unique_ptr<WriterListener>> writer_listeners;
+  LiveModel* live = nullptr;  // Options::live.
 
   template <typename T>
   Status AddReader(IcdTopic topic, server::IcdRole role,
@@ -141,11 +142,15 @@ struct StationDds::Impl {
   }
 };
 
-// Readers for each ICD type: callback into the recorder, key get/set.
+// Readers for each ICD type: callback into the recorder and the live model
+// (if any), key get/set.
 #define RW_STATION_READER(TYPE, ICD, ROLE, METHOD, KEY)                                        \
   impl->AddReader<rotorwash::TYPE>(                                                           \
       IcdTopic::ICD, server::IcdRole::ROLE,                                                   \
-      [recorder](const rotorwash::TYPE& s, const std::string& st) { recorder->METHOD(s, st); }, \
+      [recorder, live = impl->live](const rotorwash::TYPE& s, const std::string& st) {        \
+        recorder->METHOD(s, st);                                                              \
+        if (live != nullptr) live->On(s, st);                                                 \
+      },                                                                                      \
       [](const rotorwash::TYPE& s) { return s.KEY().to_string(); },                           \
       [](rotorwash::TYPE* s, const std::string& k) { s->KEY(k); })
 
@@ -153,6 +158,7 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
   std::unique_ptr<StationDds> self(new StationDds);
   self->impl_ = std::make_unique<Impl>();
   Impl* impl = self->impl_.get();
+  impl->live = options.live;
   std::string error;
   impl->participant = server::CreateParticipantFromProfile(
       options.profile_path, server::kLoopbackParticipantProfile, options.domain_id, &error);
@@ -243,6 +249,13 @@ Status StationDds::Write(const RawSample& sample) {
     return Status::Error(std::string("Fast DDS refused to write a sample of ") +
                          InputTopicName(sample.topic) + " (key \"" + sample.Key() + "\")");
   }
+  // The live model gets this station's own aircraft and persons here, not
+  // from a reader of its own (which would count as a matched reader of the
+  // writers the player waits for).
+  if (impl_->live != nullptr) {
+    if (sample.topic == InputTopic::kAircraftState) impl_->live->On(sample.aircraft, "alive");
+    if (sample.topic == InputTopic::kPersonnelState) impl_->live->On(sample.person, "alive");
+  }
   return Status::Ok();
 }
 
@@ -261,6 +274,10 @@ Status StationDds::Dispose(InputTopic topic, const std::string& key) {
   if (rc != ReturnCode_t::RETCODE_OK) {
     return Status::Error(std::string("cannot dispose \"") + key + "\" of " + InputTopicName(topic) +
                          " (never written by this station?)");
+  }
+  if (impl_->live != nullptr) {
+    if (topic == InputTopic::kAircraftState) impl_->live->On(s.aircraft, "disposed");
+    if (topic == InputTopic::kPersonnelState) impl_->live->On(s.person, "disposed");
   }
   return Status::Ok();
 }

@@ -1,11 +1,13 @@
 // The station's DDS side: one participant from the XML profile, a writer for
 // every input topic and a reader for every output topic of the ICD, with the
 // QoS of the ICD table (rw/server/icd_topics.h, station role). Readers hand
-// every sample (and every dispose / unregister) to the Recorder.
+// every sample (and every dispose / unregister) to the Recorder and, if one is
+// given, to the LiveModel of the views, which also sees the aircraft and
+// persons this station writes.
 //
 // Thread safety: Write*, Dispose and Matched are called from the player
-// thread; the readers' listeners run on Fast DDS threads and only call the
-// Recorder.
+// thread (and feed the LiveModel from it); the readers' listeners run on Fast
+// DDS threads and only call the Recorder and the LiveModel.
 #ifndef RW_STATION_STATION_DDS_H_
 #define RW_STATION_STATION_DDS_H_
 
@@ -14,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "live_model.h"
 #include "recorder.h"
 #include "rw/core/status.h"
 #include "script.h"
@@ -27,6 +30,8 @@ class StationDds {
     uint32_t domain_id = 0;    // DDS domain id (0..232).
     bool record_inputs = false;  // Also read the input topics (other stations' writes).
     std::map<InputTopic, QosOverride> writer_qos;  // Deliberate departures from the ICD QoS.
+    LiveModel* live = nullptr;  // If set: fed every sample received and every aircraft /
+                                // person written or disposed; must outlive the object.
   };
 
   // Creates the participant and every entity. recorder must outlive the
