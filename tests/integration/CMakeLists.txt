@@ -97,3 +97,10 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+
+# rotorwash-station's web view in headless Chromium (station_web_test.py);
+# exits 77 (skipped) without chromium.
+rw_station_test(station_web 201 180 NEEDS_DAEMON)
+if(TEST integration_station_web)
+  set_tests_properties(integration_station_web PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -4,6 +4,7 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <cstdlib>
 
 #include "web_json.h"
 
@@ -19,6 +20,10 @@ constexpr const char* kColorsPlaceholder = "/*RW_HAZARD_COLORS*/[]";
 // Longest an event stream waits for a change before it sends a comment line
 // (and notices that the view stops).
 constexpr auto kIdle = std::chrono::milliseconds(1000);
+// The longest max_s a client may ask for (s).
+constexpr double kMaxStreamS = 3600.0;
+// The reconnection delay the stream asks a browser for (ms).
+constexpr int kRetryMs = 1000;
 
 }  // namespace
 
@@ -58,20 +63,39 @@ core::Result<std::unique_ptr<WebView>> WebView::Start(LiveModel* model, const st
     res.set_header("Cache-Control", "no-cache");
     res.set_content(SnapshotJson(impl->model->Snapshot(), true), "application/json");
   });
-  impl->server.Get("/events", [impl](const httplib::Request&, httplib::Response& res) {
-    res.set_header("Cache-Control", "no-cache");
+  impl->server.Get("/events", [impl](const httplib::Request& req, httplib::Response& res) {
+    using Clock = std::chrono::steady_clock;
     struct Stream {
       uint64_t seen = 0, grid_sent = 0;
-      std::chrono::steady_clock::time_point last_sent{};
+      Clock::time_point last_sent{};
+      Clock::time_point end = Clock::time_point::max();
+      bool started = false;
     };
     auto stream = std::make_shared<Stream>();
+    if (req.has_param("max_s")) {
+      const std::string text = req.get_param_value("max_s");
+      char* end = nullptr;
+      const double max_s = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(max_s > 0 && max_s <= kMaxStreamS)) {
+        res.status = 400;
+        res.set_content("max_s must be a number of seconds in (0, 3600], got \"" + text + "\"\n",
+                        "text/plain");
+        return;
+      }
+      stream->end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(max_s));
+    }
+    res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider("text/event-stream", [impl, stream](size_t, httplib::DataSink& sink) {
-      using Clock = std::chrono::steady_clock;
+      if (!stream->started) {
+        stream->started = true;
+        const std::string retry = "retry: " + std::to_string(kRetryMs) + "\n\n";
+        return sink.write(retry.data(), retry.size());
+      }
       const auto min_gap = std::chrono::milliseconds(1000 / kMaxMessagesPerSecond);
       const auto wait_until = stream->last_sent + min_gap;
       while (!impl->stop && Clock::now() < wait_until) std::this_thread::sleep_for(min_gap / 4);
       const uint64_t v = impl->model->WaitForChange(stream->seen, kIdle);
-      if (impl->stop) {
+      if (impl->stop || Clock::now() >= stream->end) {
         sink.done();
         return true;
       }

@@ -7,7 +7,11 @@
 //   GET /events      Server-Sent Events: one `data:` message per change of
 //                    the model (at most kMaxMessagesPerSecond per client; the
 //                    grid only when it changed since that client's last
-//                    message), a comment line every second when idle
+//                    message), a comment line every second when idle; the
+//                    stream first asks for a 1 s reconnection delay
+//                    (`retry:`); with ?max_s=S (0 < S <= 3600) it ends after
+//                    S seconds and the browser reconnects (a headless
+//                    browser's virtual time only runs between streams)
 // Anything else is 404; only GET and HEAD are served. It binds to
 // 127.0.0.1 unless told another address.
 //
