@@ -118,10 +118,12 @@ def dump(n):
 
 
 def wait_running(timeout=60):
-    """Waits until the station's plain view reports the daemon RUNNING with a grid."""
+    """Waits until the station's latest plain status line reports the daemon
+    RUNNING with a grid."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        if re.search(r"RUNNING .*\| grid ", h.tail("crew.out", 3)):
+        lines = [l for l in h.tail("crew.out", 5).splitlines() if " frame " in l]
+        if lines and re.search(r" RUNNING .*\| grid ", lines[-1]):
             return True
         time.sleep(0.2)
     return False
@@ -130,16 +132,18 @@ def wait_running(timeout=60):
 if url is not None:
     h.check(wait_running(), "the station saw the daemon RUNNING and a hazard grid")
     # A frame that overruns its period (a loaded machine) makes the daemon
-    # DEGRADED until it has been quiet 5 s: load again, up to 6 times,
-    # until the page shows RUNNING.
-    for attempt in range(6):
+    # DEGRADED until it has been quiet 5 s with a p99 real-time fraction
+    # below 0.8: load again, up to 4 times, once the station sees RUNNING.
+    for attempt in range(4):
         first = dump(1 + attempt)
         b = first.body
         if b.get("data-state") == "RUNNING":
             break
-        h.log("the page shows %r; loading it again" % b.get("data-state"))
-        time.sleep(2)
-    h.check(b.get("data-state") == "RUNNING", "the page shows RUNNING (data-state %r)" % b.get("data-state"))
+        h.log("the page shows %r; loading it again once the daemon is RUNNING" % b.get("data-state"))
+        wait_running()
+    h.check(b.get("data-state") == "RUNNING",
+            "the page shows RUNNING (data-state %r; the station's last line: %s)"
+            % (b.get("data-state"), h.tail("crew.out", 1).strip()))
     h.check(b.get("data-grid-cells") == str(GRID_N * GRID_N),
             "the page drew the %d-cell grid (data-grid-cells %r)" % (GRID_N * GRID_N, b.get("data-grid-cells")))
     # The grid fills (800 - 2 * 24)^2 of the 800^2 canvas, 88 %; the painted
