@@ -105,7 +105,7 @@ endif()
 
 # rotorwash-station's web view in headless Chromium (station_web_test.py);
 # exits 77 (skipped) without chromium.
-rw_station_test(station_web 201 180 NEEDS_DAEMON)
+rw_station_test(station_web 201 240 NEEDS_DAEMON)
 if(TEST integration_station_web)
   set_tests_properties(integration_station_web PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -117,7 +117,7 @@ def dump(n):
     return Dom(p.stdout)
 
 
-def wait_running(timeout=60):
+def wait_running(timeout=30):
     """Waits until the station's latest plain status line reports the daemon
     RUNNING with a grid."""
     deadline = time.monotonic() + timeout
@@ -133,8 +133,8 @@ if url is not None:
     h.check(wait_running(), "the station saw the daemon RUNNING and a hazard grid")
     # A frame that overruns its period (a loaded machine) makes the daemon
     # DEGRADED until it has been quiet 5 s with a p99 real-time fraction
-    # below 0.8: load again, up to 4 times, once the station sees RUNNING.
-    for attempt in range(4):
+    # below 0.8: load again, up to 3 times, once the station sees RUNNING.
+    for attempt in range(3):
         first = dump(1 + attempt)
         b = first.body
         if b.get("data-state") == "RUNNING":
