@@ -102,3 +102,10 @@ rw_station_test(many_objects 108 120 NEEDS_DAEMON)
 if(TARGET rotorwash-sim)
   rw_station_test(sim_daemon_agree 161 120 NEEDS_DAEMON)
 endif()
+
+# rotorwash-station's web view in headless Chromium (station_web_test.py);
+# exits 77 (skipped) without chromium.
+rw_station_test(station_web 201 240 NEEDS_DAEMON)
+if(TEST integration_station_web)
+  set_tests_properties(integration_station_web PROPERTIES SKIP_RETURN_CODE 77)
+endif()
