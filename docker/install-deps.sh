@@ -14,6 +14,8 @@ packages=(
   python3 iproute2
   cyclonedds-dev cyclonedds-tools   # the other-vendor station of the integration tests
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
+  libsqlite3-dev  # rotorwash-station --record FILE.sqlite
+  gnuplot-nox     # rotorwash-station report --plots DIR
 )
 
 missing=()

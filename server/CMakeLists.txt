@@ -47,3 +47,10 @@ foreach(main ${RW_TOOL_MAINS})
     target_link_libraries(${tool_name} PRIVATE ${tool_name}-lib)
   endif()
 endforeach()
+
+# rotorwash-station records to SQLite (libsqlite3-dev) and plots with gnuplot
+# (gnuplot-nox, run as a program at report time, not linked).
+if(TARGET rotorwash-station-lib)
+  find_package(SQLite3 REQUIRED)
+  target_link_libraries(rotorwash-station-lib PUBLIC SQLite::SQLite3)
+endif()

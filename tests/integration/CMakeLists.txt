@@ -97,3 +97,7 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+# Issue 12 (branch station-record): SQLite recording, replay, watch, report
+# and the shipped scenarios; domain ids 181..200 (station_replay uses 181 and
+# 182).
+rw_station_test(station_replay 181 120 NEEDS_DAEMON)

@@ -19,6 +19,7 @@ import json
 import os
 import shutil
 import signal
+import sqlite3
 import subprocess
 import sys
 import time
@@ -107,13 +108,21 @@ files:
         self.write(name + ".pid", "%d\n" % p.pid)
         return p
 
-    def start_station(self, name, script_text, extra=()):
-        """Starts rotorwash-station on the script (YAML text), recording to WORK/name/."""
+    def start_station(self, name, script_text, extra=(), record=None, domain=None):
+        """Starts rotorwash-station on the script (YAML text), recording to
+        WORK/name/ (or to record, e.g. WORK/name.sqlite), on the test's domain
+        (or domain)."""
         script = self.write(name + ".script.yaml", script_text)
         argv = [os.path.join(self.bin_dir, "rotorwash-station"), "run", script,
-                "--record", self.path(name), "--domain", str(self.domain),
+                "--record", record or self.path(name),
+                "--domain", str(self.domain if domain is None else domain),
                 "--dds-profile", self.profile] + list(extra)
         return self._popen(name, argv)
+
+    def start_tool(self, name, args):
+        """Starts rotorwash-station with args (e.g. ["watch", ...]) in the
+        background; its output goes to WORK/name.out and .err."""
+        return self._popen(name, [os.path.join(self.bin_dir, "rotorwash-station")] + list(args))
 
     def wait(self, p, timeout):
         """Waits for process p; returns its exit code (None if it timed out)."""
@@ -127,9 +136,9 @@ files:
         self.log("%s exited %d" % (p.rw_name, rc))
         return rc
 
-    def station(self, name, script_text, extra=(), timeout=60, want_rc=0):
+    def station(self, name, script_text, extra=(), timeout=60, want_rc=0, record=None):
         """Runs a station to its end; checks its exit code."""
-        p = self.start_station(name, script_text, extra)
+        p = self.start_station(name, script_text, extra, record=record)
         rc = self.wait(p, timeout)
         if want_rc is not None and rc != want_rc:
             self.fail("%s exited %s (want %d): %s" % (name, rc, want_rc, self.tail(name + ".err")))
@@ -189,6 +198,14 @@ files:
         except OSError:
             self.fail("no recording %s" % path)
         return out
+
+    def sql(self, path, query, args=()):
+        """Returns the rows of query on the SQLite recording at path."""
+        con = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
+        try:
+            return con.execute(query, args).fetchall()
+        finally:
+            con.close()
 
     # -- results ----------------------------------------------------------
     def check(self, cond, msg):

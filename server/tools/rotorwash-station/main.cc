@@ -4,11 +4,18 @@
 // running rotorwashd over DDS and records every sample it receives.
 //
 // Usage:
-//   rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N]
+//   rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
+//                     [--max-sim-time S]
 //   rotorwash-station check SCRIPT.yaml
+//   rotorwash-station watch ...   (watch.h)
+//   rotorwash-station replay ...  (replay.h)
+//   rotorwash-station report ...  (report.h)
 //   --record        write DIR/<topic>.jsonl per topic, DIR/station.jsonl (the
-//                   player's steps) and DIR/summary.json (recorder.h)
+//                   player's steps) and DIR/summary.json (recorder.h); a path
+//                   ending in .sqlite or .db: one SQLite file (sqlite_recorder.h)
+//   --max-sim-time  end the script at this sim time (s), e.g. to run a
+//                   scenario briefly in a test
 //   --domain        DDS domain id (0..232); default 0
 //   --dds-profile   Fast DDS XML profile; default rw::server::DefaultDdsProfilePath()
 //                   (RW_DDS_PROFILE, else config/dds/loopback.xml)
@@ -22,16 +29,22 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 #include "player.h"
 #include "recorder.h"
+#include "replay.h"
+#include "report.h"
 #include "rw/server/dds_profile.h"
 #include "script.h"
 #include "station_dds.h"
+#include "watch.h"
 
 namespace {
 
@@ -40,9 +53,13 @@ constexpr int kExitRuntime = 1;
 constexpr int kExitBadInput = 2;
 
 const char* kUsage =
-    "usage: rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N] [--dds-profile FILE]\n"
-    "                         [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
-    "       rotorwash-station check SCRIPT.yaml\n";
+    "usage: rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]\n"
+    "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
+    "                         [--max-sim-time S]\n"
+    "       rotorwash-station check SCRIPT.yaml\n"
+    "       rotorwash-station watch [--record FILE|DIR] [--domain N] [--duration S] ...\n"
+    "       rotorwash-station replay FILE.sqlite [--domain N] [--rate X] [--inputs] ...\n"
+    "       rotorwash-station report FILE.sqlite --plots DIR\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -79,10 +96,19 @@ int main(int argc, char** argv) {
     return args.empty() ? kExitBadInput : kExitOk;
   }
   const std::string command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "report") return rw::station::RunReport(rest);
+  if (command == "replay" || command == "watch") {
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    return command == "replay" ? rw::station::RunReplay(rest, &g_stop)
+                               : rw::station::RunWatch(rest, &g_stop);
+  }
   if (command != "run" && command != "check") return BadInput("unknown command \"" + command + "\"");
   std::string script_path, record_dir, profile = rw::server::DefaultDdsProfilePath();
   uint32_t domain = 0;
   bool record_inputs = false;
+  std::optional<double> max_sim_time;
   std::vector<std::string> skip;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -100,6 +126,14 @@ int main(int argc, char** argv) {
       if (!rw::server::ParseDdsDomainId(v, &domain, &error)) return BadInput(error);
     } else if (a == "--dds-profile") {
       if (!value(&profile)) return BadInput("--dds-profile needs a file");
+    } else if (a == "--max-sim-time") {
+      char* end = nullptr;
+      if (!value(&v)) return BadInput("--max-sim-time needs seconds");
+      const double t = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(t)) {
+        return BadInput("--max-sim-time needs a sim time in seconds, got \"" + v + "\"");
+      }
+      max_sim_time = t;
     } else if (a == "--record-inputs") {
       record_inputs = true;
     } else if (a == "--skip") {
@@ -114,7 +148,7 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty())) {
+  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time)) {
     return BadInput("check takes only the script");
   }
 
@@ -147,6 +181,9 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
 
+  recorder.value()->SetMeta("command", "run");
+  recorder.value()->SetMeta("script", script_path);
+
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
@@ -165,6 +202,7 @@ int main(int argc, char** argv) {
       return kExitRuntime;
     }
     rw::station::Player player(script.value(), dds.value().get(), recorder.value().get(), &g_stop);
+    if (max_sim_time) player.set_max_sim_time(*max_sim_time);
     const rw::core::Status status = player.Run();
     if (!status.ok()) {
       exit_code = kExitRuntime;

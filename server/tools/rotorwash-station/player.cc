@@ -206,6 +206,10 @@ bool Player::LockstepReached(const Observed& o, long long k) const {
 
 Status Player::NextTick(Clock::time_point until) {
   if (stop_->load()) return Interrupted();
+  if (max_sim_time_ && TickTime(tick_ + 1) > *max_sim_time_ + kTimeEps) {
+    cut_ = true;
+    return Status::Ok();
+  }
   const auto resend_period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / script_.rate_hz));
   if (script_.clock == ClockMode::kRealtime) {
@@ -256,7 +260,7 @@ Status Player::NextTick(Clock::time_point until) {
 }
 
 Status Player::AdvanceTo(double target, int /*line*/) {
-  while (TickTime(tick_ + 1) <= target + kTimeEps) {
+  while (!cut_ && TickTime(tick_ + 1) <= target + kTimeEps) {
     if (Status s = NextTick(Clock::now() + kPoll); !s.ok()) return s;
   }
   return Status::Ok();
@@ -327,6 +331,7 @@ Status Player::Wait(const WaitCondition& w, int step, int line) {
       std::chrono::duration<double>(1.0 / script_.rate_hz));
   while (true) {
     if (stop_->load()) return Interrupted();
+    if (cut_) return Status::Ok();
     const auto now = Clock::now();
     std::string why = now < min_end ? "" : unmatched();
     if (why.empty()) why = missing(recorder_->Snapshot());
@@ -463,6 +468,11 @@ Status Player::Run() {
     bool end = false;
     if (Status s = RunStep(script_.steps[i], static_cast<int>(i), &end); !s.ok()) return s;
     if (end) break;
+    if (cut_) {
+      recorder_->LogStep(static_cast<int>(i), script_.steps[i].line, TickTime(std::max(tick_, 0LL)),
+                         "cut at max sim time " + FormatSeconds(*max_sim_time_));
+      break;
+    }
   }
   recorder_->LogStep(static_cast<int>(script_.steps.size()), 0, TickTime(std::max(tick_, 0LL)), "done");
   return Status::Ok();

@@ -22,6 +22,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,6 +47,13 @@ class Player {
   // Runs the script. Returns OK when it ends, or the runtime failure (a wait
   // timed out, a command failed, DDS refused a write, a signal arrived).
   core::Status Run();
+
+  // Cuts the script short: no tick later than sim time t (s) is sent; the
+  // run ends, as if the script ended there, at the first step or wait that
+  // would need one (run --max-sim-time).
+  void set_max_sim_time(double t) { max_sim_time_ = t; }
+  // Returns true if the run was cut short by set_max_sim_time.
+  bool cut() const { return cut_; }
 
   // Returns true if the script ended with `end: {crash: true}`.
   bool crashed() const { return crashed_; }
@@ -97,6 +105,8 @@ class Player {
 
   std::map<InputTopic, std::set<std::string>> written_;
   bool crashed_ = false;
+  std::optional<double> max_sim_time_;
+  bool cut_ = false;                    // A tick beyond max_sim_time_ was due.
   bool dispose_at_end_ = true;
 };
 

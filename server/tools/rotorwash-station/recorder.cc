@@ -187,6 +187,16 @@ Result<std::unique_ptr<Recorder>> Recorder::Create(const std::string& dir,
                                                    std::vector<std::string> topics,
                                                    std::vector<std::string> skip) {
   std::unique_ptr<Recorder> r(new Recorder);
+  if (IsSqlitePath(dir)) {
+    for (const std::string& t : topics) {
+      if (std::find(skip.begin(), skip.end(), t) == skip.end()) r->sqlite_topics_.push_back(t);
+    }
+    auto db = SqliteRecorder::Create(dir, r->sqlite_topics_);
+    if (!db.ok()) return db.status();
+    r->sqlite_ = std::move(db.value());
+    r->sqlite_->SetMeta("started_wall", std::to_string(WallSeconds()));
+    return r;
+  }
   r->dir_ = dir;
   if (dir.empty()) return r;
   std::error_code ec;
@@ -205,6 +215,7 @@ Result<std::unique_ptr<Recorder>> Recorder::Create(const std::string& dir,
 }
 
 Recorder::~Recorder() {
+  sqlite_.reset();
   for (auto& [name, file] : files_) {
     std::lock_guard<std::mutex> lock(file->mutex);
     if (file->f != nullptr) std::fclose(file->f);
@@ -216,6 +227,24 @@ std::string Recorder::Prefix(const std::string& state) const {
   Json j;
   j.Num("rt", SecondsSince(start_)).Num("wall", WallSeconds()).Str("sample", state);
   return j.body();
+}
+
+bool Recorder::Writes(const std::string& topic) const {
+  return files_.count(topic) != 0 ||
+         std::find(sqlite_topics_.begin(), sqlite_topics_.end(), topic) != sqlite_topics_.end();
+}
+
+template <typename T>
+void Recorder::Store(server::IcdTopic topic, const T& s, const std::string& key,
+                     const std::string& body, const std::string& state) {
+  if (sqlite_ == nullptr || !Writes(IcdShortName(topic))) return;
+  std::optional<double> sim_time;
+  std::optional<int64_t> frame;
+  if (state == "alive") {
+    if constexpr (requires { s.sim_time(); }) sim_time = s.sim_time();
+    if constexpr (requires { s.frame(); }) frame = static_cast<int64_t>(s.frame());
+  }
+  sqlite_->Write(topic, key, state, SecondsSince(start_), WallSeconds(), sim_time, frame, body, &s);
 }
 
 void Recorder::Record(const std::string& topic, const std::string& key, const std::string& body,
@@ -248,11 +277,12 @@ void Recorder::OnObjectPose(const rotorwash::ObjectPose& s, const std::string& s
         .Quat("orientation", s.orientation()).Vec("velocity", s.velocity())
         .Vec("angular_velocity", s.angular_velocity()).Bool("at_rest", s.at_rest());
   }
+  Store(server::IcdTopic::kObjectPose, s, s.object_id().to_string(), j.body(), state);
   Record("object_pose", s.object_id().to_string(), j.body(), state, s.sim_time());
 }
 
 void Recorder::OnCableState(const rotorwash::CableState& s, const std::string& state) {
-  if (files_.count("cable_state") == 0) {  // Skipped: count it, spare the formatting.
+  if (!Writes("cable_state")) {  // Skipped: count it, spare the formatting.
     Record("cable_state", s.object_id().to_string(), "", state, s.sim_time());
     return;
   }
@@ -261,11 +291,12 @@ void Recorder::OnCableState(const rotorwash::CableState& s, const std::string& s
   if (state == "alive") {
     j.UInt("frame", s.frame()).Num("sim_time", s.sim_time()).Vecs("nodes", s.nodes());
   }
+  Store(server::IcdTopic::kCableState, s, s.object_id().to_string(), j.body(), state);
   Record("cable_state", s.object_id().to_string(), j.body(), state, s.sim_time());
 }
 
 void Recorder::OnHazardGrid(const rotorwash::HazardGrid& s, const std::string& state) {
-  if (files_.count("hazard_grid") == 0) {  // Skipped: count it, spare the formatting.
+  if (!Writes("hazard_grid")) {  // Skipped: count it, spare the formatting.
     Record("hazard_grid", s.site_id().to_string(), "", state, s.sim_time());
     return;
   }
@@ -277,6 +308,7 @@ void Recorder::OnHazardGrid(const rotorwash::HazardGrid& s, const std::string& s
         .Numbers("index", s.index()).Numbers("force_n", s.force_n())
         .Numbers("thresholds_n", s.thresholds_n());
   }
+  Store(server::IcdTopic::kHazardGrid, s, s.site_id().to_string(), j.body(), state);
   Record("hazard_grid", s.site_id().to_string(), j.body(), state, s.sim_time());
 }
 
@@ -287,11 +319,12 @@ void Recorder::OnPersonnelHazard(const rotorwash::PersonnelHazard& s, const std:
     j.UInt("frame", s.frame()).Num("sim_time", s.sim_time()).Num("force_n", s.force_n())
         .Int("index", s.index()).Vec("wind_at_person", s.wind_at_person());
   }
+  Store(server::IcdTopic::kPersonnelHazard, s, s.person_id().to_string(), j.body(), state);
   Record("personnel_hazard", s.person_id().to_string(), j.body(), state, s.sim_time());
 }
 
 void Recorder::OnWakeGeometry(const rotorwash::WakeGeometry& s, const std::string& state) {
-  if (files_.count("wake_geometry") == 0) {  // Skipped: count it, spare the formatting.
+  if (!Writes("wake_geometry")) {  // Skipped: count it, spare the formatting.
     Record("wake_geometry", s.aircraft_id().to_string(), "", state, std::nullopt);
     return;
   }
@@ -310,6 +343,7 @@ void Recorder::OnWakeGeometry(const rotorwash::WakeGeometry& s, const std::strin
     fs += "]";
     j.Raw("filaments", fs);
   }
+  Store(server::IcdTopic::kWakeGeometry, s, s.aircraft_id().to_string(), j.body(), state);
   Record("wake_geometry", s.aircraft_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -319,6 +353,7 @@ void Recorder::OnFlowResult(const rotorwash::FlowResult& s, const std::string& s
   if (state == "alive") {
     j.UInt("frame", s.frame()).Num("sim_time", s.sim_time()).Vecs("velocities", s.velocities());
   }
+  Store(server::IcdTopic::kFlowResult, s, s.query_id().to_string(), j.body(), state);
   Record("flow_result", s.query_id().to_string(), j.body(), state, s.sim_time());
 }
 
@@ -336,6 +371,7 @@ void Recorder::OnServerStatus(const rotorwash::ServerStatus& s, const std::strin
     observed_.status_state = StateName(s.state());
     observed_.daemon_frame_rate_hz = s.frame_rate_hz();
   }
+  Store(server::IcdTopic::kServerStatus, s, s.server_id().to_string(), j.body(), state);
   Record("server_status", s.server_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -351,6 +387,7 @@ void Recorder::OnEvent(const rotorwash::ServerEvent& s, const std::string& state
                                 s.source_topic().to_string(), SeverityName(s.severity()),
                                 s.detail().to_string()});
   }
+  Store(server::IcdTopic::kEvent, s, s.key().to_string(), j.body(), state);
   Record("event", s.key().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -370,6 +407,7 @@ void Recorder::OnAircraftState(const rotorwash::AircraftState& s, const std::str
         .Vec("velocity", s.velocity()).Vec("angular_velocity", s.angular_velocity())
         .Num("gross_weight_n", s.gross_weight_n()).Raw("rotors", rotors);
   }
+  Store(server::IcdTopic::kAircraftState, s, s.aircraft_id().to_string(), j.body(), state);
   Record("aircraft_state", s.aircraft_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -387,6 +425,7 @@ void Recorder::OnObjectSpec(const rotorwash::ObjectSpec& s, const std::string& s
         .Quat("initial_orientation", s.initial_orientation())
         .UInt("cable_segments", s.cable_segments()).Str("attached_to", s.attached_to().to_string());
   }
+  Store(server::IcdTopic::kObjectSpec, s, s.object_id().to_string(), j.body(), state);
   Record("object_spec", s.object_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -397,6 +436,7 @@ void Recorder::OnEnvironment(const rotorwash::Environment& s, const std::string&
     j.Vec("wind", s.wind()).Num("air_density_kg_m3", s.air_density_kg_m3())
         .Num("deck_height_m", s.deck_height_m()).Vec("ship_velocity", s.ship_velocity());
   }
+  Store(server::IcdTopic::kEnvironment, s, s.site_id().to_string(), j.body(), state);
   Record("environment", s.site_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -404,6 +444,7 @@ void Recorder::OnPersonnelState(const rotorwash::PersonnelState& s, const std::s
   Json j;
   j.Str("person_id", s.person_id().to_string());
   if (state == "alive") j.Vec("position", s.position()).Num("heading_rad", s.heading_rad());
+  Store(server::IcdTopic::kPersonnelState, s, s.person_id().to_string(), j.body(), state);
   Record("personnel_state", s.person_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -411,6 +452,7 @@ void Recorder::OnFlowQuery(const rotorwash::FlowQuery& s, const std::string& sta
   Json j;
   j.Str("query_id", s.query_id().to_string());
   if (state == "alive") j.Vecs("points", s.points());
+  Store(server::IcdTopic::kFlowQuery, s, s.query_id().to_string(), j.body(), state);
   Record("flow_query", s.query_id().to_string(), j.body(), state, std::nullopt);
 }
 
@@ -418,6 +460,10 @@ void Recorder::LogStep(int step, int line, double sim_time, const std::string& w
   Json j;
   j.Num("rt", SecondsSince(start_)).Num("wall", WallSeconds()).Int("step", step).Int("line", line)
       .Num("sim_time", sim_time).Str("what", what);
+  if (sqlite_ != nullptr) {
+    sqlite_->LogStep(SecondsSince(start_), WallSeconds(), step, line, sim_time, what);
+    return;
+  }
   auto it = files_.find("station");
   if (it == files_.end()) return;
   std::lock_guard<std::mutex> lock(it->second->mutex);
@@ -439,6 +485,7 @@ Observed Recorder::Snapshot() const {
 }
 
 void Recorder::Flush() {
+  if (sqlite_ != nullptr) sqlite_->Commit();
   for (auto& [name, file] : files_) {
     std::lock_guard<std::mutex> lock(file->mutex);
     if (file->f != nullptr) std::fflush(file->f);
@@ -447,7 +494,7 @@ void Recorder::Flush() {
 
 void Recorder::WriteSummary(int exit_code, const std::string& message) {
   Flush();
-  if (dir_.empty()) return;
+  if (dir_.empty() && sqlite_ == nullptr) return;
   const Observed o = Snapshot();
   std::string counts = "{";
   for (const auto& [topic, n] : o.count) {
@@ -456,6 +503,14 @@ void Recorder::WriteSummary(int exit_code, const std::string& message) {
     counts += (counts.size() > 1 ? "," : "") + k.body();
   }
   counts += "}";
+  if (sqlite_ != nullptr) {
+    sqlite_->SetMeta("exit_code", std::to_string(exit_code));
+    sqlite_->SetMeta("message", message);
+    sqlite_->SetMeta("received", counts);
+    sqlite_->SetMeta("last_server_state", o.status_state);
+    sqlite_->Commit();
+    return;
+  }
   Json j;
   j.Int("exit_code", exit_code).Str("message", message).Raw("received", counts)
       .Str("last_server_state", o.status_state);
@@ -464,6 +519,10 @@ void Recorder::WriteSummary(int exit_code, const std::string& message) {
   if (f == nullptr) return;
   std::fputs(("{" + j.body() + "}\n").c_str(), f);
   std::fclose(f);
+}
+
+void Recorder::SetMeta(const std::string& key, const std::string& value) {
+  if (sqlite_ != nullptr) sqlite_->SetMeta(key, value);
 }
 
 }  // namespace rw::station

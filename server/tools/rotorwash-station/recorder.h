@@ -1,6 +1,8 @@
 // The station's recorder: every sample a station receives, written with its
-// receive time to one JSON-lines file per topic (DIR/<topic>.jsonl, e.g.
-// DIR/object_pose.jsonl), and a summary of what was received that the
+// receive time either to one JSON-lines file per topic (DIR/<topic>.jsonl,
+// e.g. DIR/object_pose.jsonl) or, for a path ending in .sqlite or .db, to
+// one SQLite file (sqlite_recorder.h: the same JSON fields plus the sample's
+// CDR bytes, for replay); and a summary of what was received that the
 // player's wait conditions test (counts, latest server state, events).
 //
 // Each line is one JSON object: "rt" (receive time, s since the station
@@ -31,6 +33,8 @@
 
 #include "rotorwash/rotorwash.h"
 #include "rw/core/status.h"
+#include "rw/server/icd_topics.h"
+#include "sqlite_recorder.h"
 
 namespace rw::station {
 
@@ -50,8 +54,9 @@ struct Observed {
 class Recorder {
  public:
   // Writes the files under dir (created if missing; existing files of the
-  // same names are replaced). skip: topic short names not written to files
-  // (still counted). An empty dir records nothing to files.
+  // same names are replaced), or the SQLite file dir if IsSqlitePath(dir)
+  // (replaced if it exists). skip: topic short names not written (still
+  // counted). An empty dir records nothing to files.
   static core::Result<std::unique_ptr<Recorder>> Create(const std::string& dir,
                                                         std::vector<std::string> topics,
                                                         std::vector<std::string> skip);
@@ -87,8 +92,12 @@ class Recorder {
   // Writes buffered lines to the files.
   void Flush();
 
-  // Writes DIR/summary.json: samples per topic, exit code and message.
+  // Writes DIR/summary.json (SQLite: the meta rows exit_code, message,
+  // received): samples per topic, exit code and message.
   void WriteSummary(int exit_code, const std::string& message);
+
+  // Sets a meta row of an SQLite recording (no-op for JSON lines).
+  void SetMeta(const std::string& key, const std::string& value);
 
  private:
   Recorder() = default;
@@ -96,6 +105,13 @@ class Recorder {
   void Record(const std::string& topic, const std::string& key, const std::string& body,
               const std::string& state, const std::optional<double>& sim_time);
   std::string Prefix(const std::string& state) const;
+  // True if samples of topic are written (to a file or to SQLite).
+  bool Writes(const std::string& topic) const;
+  // Inserts the sample into the SQLite recording, if there is one and topic
+  // is not skipped.
+  template <typename T>
+  void Store(server::IcdTopic topic, const T& s, const std::string& key, const std::string& body,
+             const std::string& state);
 
   struct File {
     std::mutex mutex;
@@ -103,6 +119,8 @@ class Recorder {
   };
   std::string dir_;
   std::map<std::string, std::unique_ptr<File>> files_;  // Fixed after Create.
+  std::unique_ptr<SqliteRecorder> sqlite_;               // Set by Create for a .sqlite / .db path.
+  std::vector<std::string> sqlite_topics_;               // Topics stored there (fixed after Create).
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   mutable std::mutex mutex_;
   std::condition_variable cv_;

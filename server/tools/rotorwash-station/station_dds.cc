@@ -166,6 +166,7 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
   for (InputTopic t : {InputTopic::kAircraftState, InputTopic::kObjectSpec,
                        InputTopic::kEnvironment, InputTopic::kPersonnelState,
                        InputTopic::kFlowQuery}) {
+    if (!options.create_writers) break;
     auto topic = server::CreateIcdTopic(impl->participant, ToIcd(t));
     if (!topic.ok()) return topic.status();
     auto listener = std::make_unique<WriterListener>(InputTopicName(t));

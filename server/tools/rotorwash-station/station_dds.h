@@ -27,6 +27,7 @@ class StationDds {
     uint32_t domain_id = 0;    // DDS domain id (0..232).
     bool record_inputs = false;  // Also read the input topics (other stations' writes).
     std::map<InputTopic, QosOverride> writer_qos;  // Deliberate departures from the ICD QoS.
+    bool create_writers = true;  // false: no writers at all (watch: publishes nothing).
   };
 
   // Creates the participant and every entity. recorder must outlive the
