@@ -101,3 +101,4 @@ rw_station_test(many_objects 108 120 NEEDS_DAEMON)
 # and the shipped scenarios; domain ids 181..200 (station_replay uses 181 and
 # 182).
 rw_station_test(station_replay 181 120 NEEDS_DAEMON)
+rw_station_test(station_report 183 150 NEEDS_DAEMON)

@@ -187,8 +187,22 @@ class Report {
                  " using 1:4 with lines lw 1.5 title " + Quote(poses.names[i]);
     }
     script_ += "\n";
+    // Equal scales on both axes over a square around every track (at least
+    // 10 m wide), so a track along one axis is not squashed flat.
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    auto extend = [&](double x, double y) {
+      lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x);
+      lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
+    };
+    for (const auto& [name, rows] : poses.rows) for (const auto& r : rows) extend(r[1], r[2]);
+    for (const auto& [name, rows] : aircraft.rows) for (const auto& r : rows) extend(r[0], r[1]);
+    const double half = 0.55 * std::max({hi[0] - lo[0], hi[1] - lo[1], 10.0});
+    char ranges[160];
+    std::snprintf(ranges, sizeof ranges, "set xrange [%.6g:%.6g]\nset yrange [%.6g:%.6g]\n",
+                  0.5 * (lo[0] + hi[0]) - half, 0.5 * (lo[0] + hi[0]) + half,
+                  0.5 * (lo[1] + hi[1]) - half, 0.5 * (lo[1] + hi[1]) + half);
     Begin("ground_tracks.png", "Ground tracks (o start, x end; dashed: aircraft)");
-    script_ += Key(n + aircraft.names.size()) +
+    script_ += Key(n + aircraft.names.size()) + ranges +
                "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nplot ";
     for (size_t i = 0; i < n; ++i) {
       script_ += (i ? ", \\\n     " : "") + Quote(data.path()) + " index " + std::to_string(i) +
@@ -417,7 +431,7 @@ class Report {
     char title[160];
     std::snprintf(title, sizeof title, "Outwash: mean speed vs height (sim time %.1f to %.1f s)", t_from, t_hi);
     Begin("outwash.png", title);
-    script_ += Key(titles.size()) + "set xlabel 'mean speed (m/s)'\nset ylabel 'height z (m)'\nset xrange [0:*]\nplot ";
+    script_ += Key(titles.size()) + "set xlabel 'mean speed (m/s)'\nset ylabel 'height z (m)'\nset xrange [0:*]\nset yrange [0:*]\nplot ";
     for (size_t i = 0; i < titles.size(); ++i) {
       script_ += (i ? ", \\\n     " : "") + Quote(data.path()) + " index " + std::to_string(i) +
                  " using 1:2 with linespoints lw 1.5 pt 7 title " + Quote(titles[i]);
