@@ -23,12 +23,19 @@ aircraft:
     type: UH-60A
     keyframes:
       - {t: 0, position: [0, 0, 7.62]}
+# A marshal 20 m out: a PersonnelHazard every frame paces the lockstep.
+personnel:
+  - {person_id: marshal, position: [0, 20, 0], heading_rad: 0}
 steps:
   - environment: {site_id: site, wind: [0, 0, 0], air_density_kg_m3: 1.225}
+  # The cable is written once the daemon has made frames with the aircraft:
+  # written in the same tick as the aircraft's first state, it is thrown
+  # (reset at 207 m/s and removed) in the first frame.
+  - advance: 0.5
   - objects:
       - {object_id: sling, shape: CABLE, dimensions: [0.0508, 0, 3.048], mass_kg: 6,
          cable_segments: 20, attached_to: h60}
-  - advance: 10                 # still air
+  - advance: 9.5                # still air
   - environment: {site_id: site, wind: [3, 0, 0], air_density_kg_m3: 1.225}
   - log: "crosswind 3 m/s"
   - advance: 10

@@ -35,6 +35,10 @@ steps:
   - objects:
       - {object_id: pallet, shape: BOX, dimensions: [1.2, 1.0, 1.0], mass_kg: 500,
          initial_position: [0, 0, 0.5]}
+  # The sling is written once the daemon has made frames with the aircraft
+  # (written with its first state, a cable is thrown in the first frame).
+  - advance: 0.5
+  - objects:
       - {object_id: sling, shape: CABLE, dimensions: [0.0254, 0, 3.048], mass_kg: 4,
          cable_segments: 20, attached_to: h60}
   - until: 35

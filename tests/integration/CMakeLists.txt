@@ -102,3 +102,4 @@ rw_station_test(many_objects 108 120 NEEDS_DAEMON)
 # 182).
 rw_station_test(station_replay 181 120 NEEDS_DAEMON)
 rw_station_test(station_report 183 150 NEEDS_DAEMON)
+rw_station_test(station_scenarios 185 300 NEEDS_DAEMON)

@@ -111,9 +111,9 @@ Result<std::unique_ptr<SqliteRecorder>> SqliteRecorder::Create(const std::string
     return Status::Error(path + ": cannot create the recording: " +
                          (r->db_ != nullptr ? sqlite3_errmsg(r->db_) : "out of memory"));
   }
-  // The recording is rewritten from scratch on every run: losing the last
-  // second in a power cut matters less than not stalling the listeners.
-  if (!r->Exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;") || !r->Exec(kSchema)) {
+  // One transaction a second (Commit): the default rollback journal, which
+  // leaves no side files once the recording is closed, costs little.
+  if (!r->Exec(kSchema)) {
     return Status::Error(path + ": cannot create the recording: " + r->error_);
   }
   auto prepare = [&](const char* sql, sqlite3_stmt** stmt) {
