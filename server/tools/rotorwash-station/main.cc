@@ -16,6 +16,8 @@
 //                   ending in .sqlite or .db: one SQLite file (sqlite_recorder.h)
 //   --max-sim-time  end the script at this sim time (s), e.g. to run a
 //                   scenario briefly in a test
+//   --realtime      play the script in realtime clock (no lockstep), e.g. a
+//                   driven-clock scenario against a real-time daemon
 //   --domain        DDS domain id (0..232); default 0
 //   --dds-profile   Fast DDS XML profile; default rw::server::DefaultDdsProfilePath()
 //                   (RW_DDS_PROFILE, else config/dds/loopback.xml)
@@ -55,7 +57,7 @@ constexpr int kExitBadInput = 2;
 const char* kUsage =
     "usage: rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]\n"
     "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
-    "                         [--max-sim-time S]\n"
+    "                         [--max-sim-time S] [--realtime]\n"
     "       rotorwash-station check SCRIPT.yaml\n"
     "       rotorwash-station watch [--record FILE|DIR] [--domain N] [--duration S] ...\n"
     "       rotorwash-station replay FILE.sqlite [--domain N] [--rate X] [--inputs] ...\n"
@@ -109,6 +111,7 @@ int main(int argc, char** argv) {
   uint32_t domain = 0;
   bool record_inputs = false;
   std::optional<double> max_sim_time;
+  bool realtime = false;
   std::vector<std::string> skip;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -134,6 +137,8 @@ int main(int argc, char** argv) {
         return BadInput("--max-sim-time needs a sim time in seconds, got \"" + v + "\"");
       }
       max_sim_time = t;
+    } else if (a == "--realtime") {
+      realtime = true;
     } else if (a == "--record-inputs") {
       record_inputs = true;
     } else if (a == "--skip") {
@@ -148,7 +153,8 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time)) {
+  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time ||
+                             realtime)) {
     return BadInput("check takes only the script");
   }
 
@@ -156,6 +162,10 @@ int main(int argc, char** argv) {
   if (!script.ok()) {
     std::fprintf(stderr, "rotorwash-station: %s\n", script.message().c_str());
     return kExitBadInput;
+  }
+  if (realtime) {
+    script.value().clock = rw::station::ClockMode::kRealtime;
+    script.value().lockstep = false;
   }
   if (command == "check") {
     std::printf("%s: ok (%zu aircraft, %zu steps)\n", script_path.c_str(),
@@ -204,6 +214,7 @@ int main(int argc, char** argv) {
     rw::station::Player player(script.value(), dds.value().get(), recorder.value().get(), &g_stop);
     if (max_sim_time) player.set_max_sim_time(*max_sim_time);
     const rw::core::Status status = player.Run();
+    if (status.ok() && player.cut()) message = "cut at --max-sim-time";
     if (!status.ok()) {
       exit_code = kExitRuntime;
       message = status.message();
