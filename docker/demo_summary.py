@@ -1,9 +1,10 @@
 """Prints what a rotorwash-station recording of the demo received: the boxes'
 poses, the hazard grid, the personnel hazard, the server status and events.
-Usage: python3 docker/demo_summary.py RECORD_DIR"""
+Usage: python3 docker/demo_summary.py RECORD_DIR|RECORDING.sqlite"""
 import json
 import math
 import os
+import sqlite3
 import sys
 
 rec = sys.argv[1]
@@ -11,6 +12,13 @@ R = 8.18  # UH-60A rotor radius (m).
 
 
 def read(topic):
+    """The samples of topic, from a JSON-lines directory or an SQLite recording."""
+    if rec.endswith((".sqlite", ".db")):
+        con = sqlite3.connect("file:%s?mode=ro" % rec, uri=True)
+        rows = con.execute("SELECT body FROM samples WHERE topic = ? AND state = 'alive' ORDER BY seq",
+                           (topic,)).fetchall()
+        con.close()
+        return [json.loads(r[0]) for r in rows]
     path = os.path.join(rec, topic + ".jsonl")
     if not os.path.exists(path):
         return []
