@@ -33,6 +33,8 @@ using server::IcdTopic;
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;
 constexpr int kExitBadInput = 2;
+// Wait (s) after every writer has matched a reader, before the first sample.
+constexpr double kSettleS = 0.5;
 
 const char* kReplayUsage =
     "usage: rotorwash-station replay FILE [--domain N] [--dds-profile FILE] [--rate X]\n"
@@ -172,6 +174,10 @@ int RunReplay(const std::vector<std::string>& args, const std::atomic<bool>* sto
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
+
+  // Discovery is two-sided: a reader learns of a writer one discovery
+  // message after the writer learned of it, and drops what comes before.
+  std::this_thread::sleep_for(std::chrono::duration<double>(kSettleS));
 
   std::string list;
   for (IcdTopic t : topics) list += (list.empty() ? "'" : ",'") + IcdShortName(t) + "'";

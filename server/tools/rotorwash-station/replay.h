@@ -19,7 +19,8 @@
 // start (X = --rate, default 1; 0: as fast as possible). Disposed instances
 // are disposed, instances whose writers left are unregistered. Before the
 // first sample it waits up to --wait-for-readers seconds (default 10) until
-// every topic it will write has a matched reader.
+// every topic it will write has a matched reader, then 0.5 s more (the
+// readers' side of the match follows one discovery message later).
 //
 // Exit codes: 0 done, 1 DDS or recording failure or a signal, 2 bad command
 // line or not a recording.
