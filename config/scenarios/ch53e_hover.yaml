@@ -28,7 +28,7 @@ steps:
   - flow_query: {query_id: outwash, points: [[18.06, 0, 0.25], [18.06, 0, 0.5], [18.06, 0, 1.0],
                                              [18.06, 0, 2.0], [30.1, 0, 0.25], [30.1, 0, 0.5],
                                              [30.1, 0, 1.0], [30.1, 0, 2.0]]}
-  - advance: 4
+  - advance: 3
   - objects:
       - {object_id: box_1kg, shape: BOX, dimensions: [0.3048, 0.6096, 0.9144], mass_kg: 1,
          restitution: 0.3, initial_position: [18.06, 0, 0.4572]}

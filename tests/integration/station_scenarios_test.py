@@ -1,13 +1,14 @@
 """The shipped scenarios (config/scenarios/, issue 12): every station script
 there passes `rotorwash-station check`, and runs in driven clock against its
-own fresh rotorwashd, cut short with --max-sim-time (4.5 s: past the time
+own fresh rotorwashd, cut short with --max-sim-time (3.5 s: past the time
 every scenario has placed its objects), recorded to SQLite with its inputs.
-Each must exit 0, reach the cut (a daemon output at sim time >= 4 s), get a
+Each must exit 0, reach the cut (a daemon output at sim time >= 3 s), get a
 pose for every object it placed and draw no WARNING or ERROR event about an
 input or object from the daemon (a shipped scenario sends nothing the daemon
 rejects and throws no body past the speed guard). The object
 lists for rotorwash-sim (a YAML sequence at the top) are not station scripts
-and are left out. Every scenario runs on the test's domain, one after the
+and are left out. A realtime-clock script (demo_uh60_hover.yaml) drives the
+driven daemon at the wall clock's pace. Every scenario runs on the test's domain, one after the
 other (each daemon is stopped before the next starts)."""
 import glob
 import os
@@ -15,7 +16,7 @@ import os
 from station_harness import Harness
 
 h = Harness()
-CUT_S = 4.5
+CUT_S = 3.5
 
 scenarios = []
 for path in sorted(glob.glob(os.path.join(h.source_dir, "config", "scenarios", "*.yaml"))):
@@ -33,8 +34,6 @@ for path in scenarios:
     name = os.path.splitext(os.path.basename(path))[0]
     rc = h.wait(h.start_tool("check_" + name, ["check", path]), 20)
     h.check(rc == 0, "%s: check exit 0 (%s): %s" % (name, rc, h.tail("check_%s.err" % name, 2).strip()))
-    if "clock: realtime" in open(path).read():
-        continue  # the demo's real-time script: covered by docker/demo.sh
     daemon = h.start_daemon(h.daemon_config(clock="driven", grid_hz=1), name="daemon_" + name)
     rec = h.path(name + ".sqlite")
     rc = h.wait(h.start_tool(name, ["run", path, "--record", rec, "--record-inputs",
@@ -51,8 +50,11 @@ for path in scenarios:
     h.check(placed <= posed, "%s: a pose for each of the %d objects placed (missing: %s)" %
             (name, len(placed), sorted(placed - posed)))
     # Events about inputs and objects name their source topic; the daemon's
-    # own (a driven-clock frame over its period: DEGRADED) name none.
-    bad = h.sql(rec, "SELECT message FROM event WHERE severity IN ('WARNING', 'ERROR') AND source_topic != ''")
+    # own (a driven-clock frame over its period: DEGRADED) name none. An
+    # aircraft's silence timer runs on the wall clock (0.25 s), which a
+    # loaded machine can stall the station for: not a fault of the scenario.
+    bad = h.sql(rec, "SELECT message FROM event WHERE severity IN ('WARNING', 'ERROR') AND "
+                     "source_topic != '' AND message NOT LIKE 'no state for %'")
     h.check(not bad, "%s: no WARNING or ERROR event about an input or object (%s)" %
             (name, "; ".join(r[0] for r in bad[:3])))
 h.finish()

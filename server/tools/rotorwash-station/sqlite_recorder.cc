@@ -111,9 +111,12 @@ Result<std::unique_ptr<SqliteRecorder>> SqliteRecorder::Create(const std::string
     return Status::Error(path + ": cannot create the recording: " +
                          (r->db_ != nullptr ? sqlite3_errmsg(r->db_) : "out of memory"));
   }
-  // One transaction a second (Commit): the default rollback journal, which
-  // leaves no side files once the recording is closed, costs little.
-  if (!r->Exec(kSchema)) {
+  // One transaction a second (Commit) in the default rollback journal, which
+  // leaves no side files once the recording is closed; no fsync per commit
+  // (synchronous=OFF), so a commit never stalls the player on a busy disk: a
+  // crash of the station loses nothing the OS has, a crash of the OS may
+  // lose the recording's last seconds.
+  if (!r->Exec("PRAGMA synchronous=OFF;") || !r->Exec(kSchema)) {
     return Status::Error(path + ": cannot create the recording: " + r->error_);
   }
   auto prepare = [&](const char* sql, sqlite3_stmt** stmt) {
