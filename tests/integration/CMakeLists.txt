@@ -97,6 +97,11 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+# rotorwash-sim --site-config and the driven-clock daemon give the same poses
+# bit for bit (domains 161..180 are the second block of test domain ids).
+if(TARGET rotorwash-sim)
+  rw_station_test(sim_daemon_agree 161 120 NEEDS_DAEMON)
+endif()
 # Issue 12 (branch station-record): SQLite recording, replay, watch, report
 # and the shipped scenarios; domain ids 181..200 (station_replay uses 181 and
 # 182).
