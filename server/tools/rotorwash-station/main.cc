@@ -6,7 +6,7 @@
 // Usage:
 //   rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
-//                     [--max-sim-time S]
+//                     [--max-sim-time S] [--realtime]
 //   rotorwash-station check SCRIPT.yaml
 //   rotorwash-station watch ...   (watch.h)
 //   rotorwash-station replay ...  (replay.h)
