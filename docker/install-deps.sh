@@ -16,6 +16,8 @@ packages=(
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
   libncurses-dev libcpp-httplib-dev  # rotorwash-station's terminal and web views
   chromium  # headless, for the web view's browser test (tests/integration/station_web_test.py)
+  libsqlite3-dev  # rotorwash-station --record FILE.sqlite
+  gnuplot-nox     # rotorwash-station report --plots DIR
 )
 
 missing=()

@@ -109,3 +109,9 @@ rw_station_test(station_web 201 240 NEEDS_DAEMON)
 if(TEST integration_station_web)
   set_tests_properties(integration_station_web PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+# Issue 12 (branch station-record): SQLite recording, replay, watch, report
+# and the shipped scenarios; domain ids 181..200 (station_replay uses 181 and
+# 182).
+rw_station_test(station_replay 181 120 NEEDS_DAEMON)
+rw_station_test(station_report 183 150 NEEDS_DAEMON)
+rw_station_test(station_scenarios 185 300 NEEDS_DAEMON)

@@ -32,6 +32,7 @@ class StationDds {
     std::map<InputTopic, QosOverride> writer_qos;  // Deliberate departures from the ICD QoS.
     LiveModel* live = nullptr;  // If set: fed every sample received and every aircraft /
                                 // person written or disposed; must outlive the object.
+    bool create_writers = true;  // false: no writers at all (watch: publishes nothing).
   };
 
   // Creates the participant and every entity. recorder must outlive the
