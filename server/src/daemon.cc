@@ -73,6 +73,7 @@ core::Status Daemon::Impl::Init() {
   dds.profile_file = ResolveConfigPath(config_, config_.dds_profile_file);
   dds.profile_name = config_.dds_profile_name;
   dds.domain = static_cast<uint32_t>(config_.domain);
+  dds.security = DaemonSecurityFiles(config_);
   auto io = DdsIo::Create(dds);
   if (!io.ok()) return io.status().WithContext("dds");
   io_ = std::move(io).value();

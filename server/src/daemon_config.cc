@@ -58,6 +58,24 @@ const std::vector<Row>& Rows() {
       {{"dds.profile_name", kS, 1, 255, "", "rotorwash_loopback", false,
         "Participant profile of that file."},
        &DaemonConfig::dds_profile_name},
+      {{"security.identity_ca", kS, 0, 4096, "", "\"\"", false,
+        "DDS Security: PEM certificate of the identity CA; all six security keys or none."},
+       &DaemonConfig::security_identity_ca},
+      {{"security.identity_certificate", kS, 0, 4096, "", "\"\"", false,
+        "PEM certificate of the daemon's identity, signed by the identity CA."},
+       &DaemonConfig::security_identity_certificate},
+      {{"security.private_key", kS, 0, 4096, "", "\"\"", false,
+        "PEM private key of that certificate (unencrypted; keep it mode 0600)."},
+       &DaemonConfig::security_private_key},
+      {{"security.permissions_ca", kS, 0, 4096, "", "\"\"", false,
+        "PEM certificate of the CA that signs governance and permissions."},
+       &DaemonConfig::security_permissions_ca},
+      {{"security.governance", kS, 0, 4096, "", "\"\"", false,
+        "Governance document signed by the permissions CA (.p7s)."},
+       &DaemonConfig::security_governance},
+      {{"security.permissions", kS, 0, 4096, "", "\"\"", false,
+        "The daemon's permissions document signed by the permissions CA (.p7s)."},
+       &DaemonConfig::security_permissions},
       {{"frame.clock", kE, 0, 0, "realtime|driven", "realtime", false,
         "realtime: frames on the monotonic clock; driven: frames follow aircraft sim_time."},
        &DaemonConfig::clock},
@@ -321,6 +339,15 @@ Status ValidateDaemonConfig(const DaemonConfig& c) {
     for (int i = 0; i < 3; ++i) t.force_n[i] = c.hazard_thresholds_n[i];
     if (Status e = core::ValidateHazardThresholds(t); !e.ok()) return e.WithContext("hazard.thresholds_n");
   }
+  const DdsSecurityFiles security = DaemonSecurityFiles(c);
+  if (security.enabled()) {
+    for (const DdsSecurityKey& k : DdsSecurityKeys()) {
+      if ((security.*(k.file)).empty()) {
+        return Status::Error(std::string("security.") + k.name +
+                             " is not set: DDS Security needs all six security keys or none");
+      }
+    }
+  }
   if (c.frame_rate_hz > 0.0 && c.frame_rate_hz < 1.0) {
     return Status::Error("frame.rate_hz must be 0 (blade passage) or 1..1000, got " +
                          FormatNumber(c.frame_rate_hz));
@@ -361,6 +388,17 @@ std::string ResolveConfigPath(const DaemonConfig& config, const std::string& pat
   const std::filesystem::path p(path);
   if (p.is_absolute() || config.base_dir.empty()) return path;
   return (std::filesystem::path(config.base_dir) / p).string();
+}
+
+DdsSecurityFiles DaemonSecurityFiles(const DaemonConfig& c) {
+  DdsSecurityFiles files;
+  files.identity_ca = c.security_identity_ca;
+  files.identity_certificate = c.security_identity_certificate;
+  files.private_key = c.security_private_key;
+  files.permissions_ca = c.security_permissions_ca;
+  files.governance = c.security_governance;
+  files.permissions = c.security_permissions;
+  return ResolveDdsSecurityFiles(files, c.base_dir);
 }
 
 std::string NonLiveChanges(const DaemonConfig& a, const DaemonConfig& b) {

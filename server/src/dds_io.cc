@@ -69,7 +69,8 @@ core::Result<std::unique_ptr<DdsIo>> DdsIo::Create(const DdsIoOptions& options) 
   io->listener_ = std::make_unique<Listener>(io.get());
   std::string error;
   io->participant_ = CreateParticipantFromProfile(options.profile_file, options.profile_name,
-                                                  options.domain, &error);
+                                                  options.domain, &error, nullptr,
+                                                  dds::StatusMask::all(), options.security);
   if (io->participant_ == nullptr) return core::Status::Error(error);
   core::Status s = RegisterIcdTypes(io->participant_);
   if (!s.ok()) return s;

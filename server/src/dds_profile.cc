@@ -67,7 +67,8 @@ dds::DomainParticipant* CreateParticipantFromProfile(const std::string& path,
                                                      const std::string& profile_name,
                                                      uint32_t domain_id, std::string* error,
                                                      dds::DomainParticipantListener* listener,
-                                                     const dds::StatusMask& mask) {
+                                                     const dds::StatusMask& mask,
+                                                     const DdsSecurityFiles& security) {
   if (domain_id > kMaxDomainId) {
     *error = "DDS domain id " + std::to_string(domain_id) + " is out of range 0.." +
              std::to_string(kMaxDomainId);
@@ -80,12 +81,21 @@ dds::DomainParticipant* CreateParticipantFromProfile(const std::string& path,
     *error = path + ": no participant profile named \"" + profile_name + "\"";
     return nullptr;
   }
+  if (core::Status s = ApplyDdsSecurity(security, &qos); !s.ok()) {
+    *error = s.message();
+    return nullptr;
+  }
   dds::DomainParticipant* participant =
-      factory->create_participant_with_profile(domain_id, profile_name, listener, mask);
+      factory->create_participant(domain_id, qos, listener, mask);
   if (participant == nullptr) {
     *error = "Fast DDS could not create a participant on domain " + std::to_string(domain_id) +
              " from profile \"" + profile_name + "\" of " + path +
-             " (see the Fast DDS log; e.g. a transport could not open its sockets)";
+             (security.enabled()
+                  ? " with DDS Security (see the Fast DDS log; e.g. the certificate is not "
+                    "signed by the identity CA, does not match the private key, or the "
+                    "governance or permissions do not verify against the permissions CA or "
+                    "do not grant this subject the domain)"
+                  : " (see the Fast DDS log; e.g. a transport could not open its sockets)");
     return nullptr;
   }
   return participant;

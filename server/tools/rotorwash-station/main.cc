@@ -6,6 +6,7 @@
 // Usage:
 //   rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
+//                     [--security FILE]
 //   rotorwash-station check SCRIPT.yaml
 //   --record        write DIR/<topic>.jsonl per topic, DIR/station.jsonl (the
 //                   player's steps) and DIR/summary.json (recorder.h)
@@ -14,6 +15,8 @@
 //                   (RW_DDS_PROFILE, else config/dds/loopback.xml)
 //   --record-inputs also read and record the input topics (what other stations write)
 //   --skip          topics not written to files (still counted), e.g. wake_geometry
+//   --security      DDS Security: a YAML file whose section security: names the
+//                   six files (rw/server/dds_security.h); default: no security
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command
@@ -41,7 +44,7 @@ constexpr int kExitBadInput = 2;
 
 const char* kUsage =
     "usage: rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N] [--dds-profile FILE]\n"
-    "                         [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
+    "                         [--record-inputs] [--skip TOPIC[,TOPIC...]] [--security FILE]\n"
     "       rotorwash-station check SCRIPT.yaml\n";
 
 std::atomic<bool> g_stop{false};
@@ -80,7 +83,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   if (command != "run" && command != "check") return BadInput("unknown command \"" + command + "\"");
-  std::string script_path, record_dir, profile = rw::server::DefaultDdsProfilePath();
+  std::string script_path, record_dir, security, profile = rw::server::DefaultDdsProfilePath();
   uint32_t domain = 0;
   bool record_inputs = false;
   std::vector<std::string> skip;
@@ -100,6 +103,8 @@ int main(int argc, char** argv) {
       if (!rw::server::ParseDdsDomainId(v, &domain, &error)) return BadInput(error);
     } else if (a == "--dds-profile") {
       if (!value(&profile)) return BadInput("--dds-profile needs a file");
+    } else if (a == "--security") {
+      if (!value(&security)) return BadInput("--security needs a file");
     } else if (a == "--record-inputs") {
       record_inputs = true;
     } else if (a == "--skip") {
@@ -114,7 +119,8 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty())) {
+  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() ||
+                             !security.empty())) {
     return BadInput("check takes only the script");
   }
 
@@ -158,6 +164,8 @@ int main(int argc, char** argv) {
     options.domain_id = domain;
     options.record_inputs = record_inputs;
     options.writer_qos = script.value().writer_qos;
+    options.security_file = security;
+    options.used_topics = script.value().used_topics;
     auto dds = rw::station::StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
       std::fprintf(stderr, "rotorwash-station: %s\n", dds.message().c_str());

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -19,6 +20,7 @@
 
 #include "rotorwash/rotorwashPubSubTypes.h"
 #include "rw/server/dds_profile.h"
+#include "rw/server/dds_security.h"
 #include "rw/server/icd_topics.h"
 
 namespace rw::station {
@@ -154,8 +156,15 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
   self->impl_ = std::make_unique<Impl>();
   Impl* impl = self->impl_.get();
   std::string error;
+  server::DdsSecurityFiles security;
+  if (!options.security_file.empty()) {
+    auto loaded = server::LoadDdsSecurityFile(options.security_file);
+    if (!loaded.ok()) return loaded.status();
+    security = std::move(loaded).value();
+  }
   impl->participant = server::CreateParticipantFromProfile(
-      options.profile_path, server::kLoopbackParticipantProfile, options.domain_id, &error);
+      options.profile_path, server::kLoopbackParticipantProfile, options.domain_id, &error,
+      nullptr, dds::StatusMask::all(), security);
   if (impl->participant == nullptr) return Status::Error(error);
   if (Status st = server::RegisterIcdTypes(impl->participant); !st.ok()) return st;
   impl->publisher = impl->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -188,6 +197,18 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     dds::DataWriter* w = impl->publisher->create_datawriter(
         topic.value(), qos, listener.get(),
         dds::StatusMask::offered_incompatible_qos());
+    if (w == nullptr && security.enabled()) {
+      // Access control refuses writers the permissions do not grant.
+      const bool used = std::find(options.used_topics.begin(), options.used_topics.end(), t) !=
+                        options.used_topics.end();
+      const std::string why = std::string("DDS Security refused the writer of ") +
+                              InputTopicName(t) + ": the permissions of " +
+                              options.security_file + " do not allow publishing it";
+      if (used) return Status::Error(why);
+      std::fprintf(stderr, "rotorwash-station: note: %s (the script does not write it)\n",
+                   why.c_str());
+      continue;
+    }
     if (w == nullptr) return Status::Error(std::string("cannot create the writer of ") + InputTopicName(t));
     impl->writers[t] = w;
     impl->writer_listeners.push_back(std::move(listener));
@@ -230,7 +251,12 @@ StationDds::~StationDds() {
 }
 
 Status StationDds::Write(const RawSample& sample) {
-  dds::DataWriter* w = impl_->writers.at(sample.topic);
+  auto it = impl_->writers.find(sample.topic);
+  if (it == impl_->writers.end()) {
+    return Status::Error(std::string("no writer of ") + InputTopicName(sample.topic) +
+                         " (refused by DDS Security)");
+  }
+  dds::DataWriter* w = it->second;
   void* data = nullptr;
   switch (sample.topic) {
     case InputTopic::kAircraftState: data = const_cast<rotorwash::AircraftState*>(&sample.aircraft); break;
@@ -257,7 +283,12 @@ Status StationDds::Dispose(InputTopic topic, const std::string& key) {
     case InputTopic::kPersonnelState: s.person.person_id(key); data = &s.person; break;
     case InputTopic::kFlowQuery: s.query.query_id(key); data = &s.query; break;
   }
-  const ReturnCode_t rc = impl_->writers.at(topic)->dispose(data, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  auto it = impl_->writers.find(topic);
+  if (it == impl_->writers.end()) {
+    return Status::Error(std::string("no writer of ") + InputTopicName(topic) +
+                         " (refused by DDS Security)");
+  }
+  const ReturnCode_t rc = it->second->dispose(data, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   if (rc != ReturnCode_t::RETCODE_OK) {
     return Status::Error(std::string("cannot dispose \"") + key + "\" of " + InputTopicName(topic) +
                          " (never written by this station?)");
@@ -274,8 +305,10 @@ void StationDds::WaitForAcks(double timeout_s) {
 }
 
 int StationDds::Matched(InputTopic topic) const {
+  auto it = impl_->writers.find(topic);
+  if (it == impl_->writers.end()) return 0;
   dds::PublicationMatchedStatus status;
-  impl_->writers.at(topic)->get_publication_matched_status(status);
+  it->second->get_publication_matched_status(status);
   return status.current_count;
 }
 

@@ -1,7 +1,9 @@
 // The station's DDS side: one participant from the XML profile, a writer for
 // every input topic and a reader for every output topic of the ICD, with the
 // QoS of the ICD table (rw/server/icd_topics.h, station role). Readers hand
-// every sample (and every dispose / unregister) to the Recorder.
+// every sample (and every dispose / unregister) to the Recorder. With a
+// security file the participant uses DDS Security, and only the writers its
+// permissions allow exist.
 //
 // Thread safety: Write*, Dispose and Matched are called from the player
 // thread; the readers' listeners run on Fast DDS threads and only call the
@@ -13,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "recorder.h"
 #include "rw/core/status.h"
@@ -27,6 +30,12 @@ class StationDds {
     uint32_t domain_id = 0;    // DDS domain id (0..232).
     bool record_inputs = false;  // Also read the input topics (other stations' writes).
     std::map<InputTopic, QosOverride> writer_qos;  // Deliberate departures from the ICD QoS.
+    // DDS Security file (rw::server::LoadDdsSecurityFile); "" = no security.
+    std::string security_file;
+    // The input topics the script writes. With DDS Security, a writer that
+    // access control refuses is an error for these topics and is left out
+    // (with a note) for the others, so a read-only identity can still record.
+    std::vector<InputTopic> used_topics;
   };
 
   // Creates the participant and every entity. recorder must outlive the

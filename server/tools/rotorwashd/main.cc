@@ -146,6 +146,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "rotorwashd: %s\n", site.message().c_str());
       return 2;
     }
+    const rw::core::Status security =
+        rw::server::CheckDdsSecurityFiles(rw::server::DaemonSecurityFiles(*config));
+    if (!security.ok()) {
+      std::fprintf(stderr, "rotorwashd: %s: %s\n", args.config_path.c_str(),
+                   security.message().c_str());
+      return 2;
+    }
     std::printf("rotorwashd: %s is valid\n", args.config_path.c_str());
     return 0;
   }

@@ -22,6 +22,7 @@
 
 #include "rw/core/status.h"
 #include "rw/physics/site.h"
+#include "rw/server/dds_security.h"
 
 namespace rw::server {
 
@@ -42,6 +43,13 @@ struct DaemonConfig {
   int domain{};                            // dds.domain, 0..232.
   std::string dds_profile_file{};  // dds.profile_file.
   std::string dds_profile_name{}; // dds.profile_name.
+  // DDS Security (security.*): the six files, all or none ("": off).
+  std::string security_identity_ca{};           // security.identity_ca.
+  std::string security_identity_certificate{};  // security.identity_certificate.
+  std::string security_private_key{};           // security.private_key.
+  std::string security_permissions_ca{};        // security.permissions_ca.
+  std::string security_governance{};            // security.governance.
+  std::string security_permissions{};           // security.permissions.
   // Frames.
   ClockMode clock{};    // frame.clock: realtime | driven.
   double frame_rate_hz{};                // frame.rate_hz; 0: blade passage of the fastest rotor.
@@ -131,6 +139,10 @@ core::Result<physics::SiteConfig> BuildSiteConfig(const DaemonConfig& config);
 // The thresholds in force (N): hazard.thresholds_n if given, else the
 // hazard config's.
 core::Result<core::HazardThresholds> EffectiveThresholds(const DaemonConfig& config);
+
+// The security.* keys of config as DdsSecurityFiles, relative paths
+// resolved against config.base_dir (none named: DDS Security off).
+DdsSecurityFiles DaemonSecurityFiles(const DaemonConfig& config);
 
 // Names the keys whose values differ between a and b and that SIGHUP
 // cannot apply (not live), comma-separated; "" if none.

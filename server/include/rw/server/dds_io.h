@@ -31,6 +31,7 @@
 
 #include "rotorwash/rotorwash.h"
 #include "rw/core/status.h"
+#include "rw/server/dds_security.h"
 #include "rw/server/icd_topics.h"
 
 namespace rw::server {
@@ -47,6 +48,7 @@ struct DdsIoOptions {
   std::string profile_file;   // Fast DDS XML profile file.
   std::string profile_name;   // Participant profile in it.
   uint32_t domain = 0;        // 0..232.
+  DdsSecurityFiles security;  // DDS Security (dds_security.h); none named: off.
 };
 
 // Something a DDS thread saw that the integrator must know.

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <string>
 
+#include "rw/server/dds_security.h"
+
 namespace rw::server {
 
 // Name of the participant profile in config/dds/loopback.xml (also its default profile).
@@ -32,15 +34,19 @@ bool LoadDdsProfiles(const std::string& path, std::string* error);
 
 // Loads path (see LoadDdsProfiles) and creates a participant on domain_id
 // (0..232) from its participant profile profile_name, with an optional
-// listener for the statuses in mask. Returns nullptr and sets *error on
-// failure (missing file, unknown profile, participant creation refused). The
+// listener for the statuses in mask; with security files named
+// (security.enabled()), the participant uses DDS Security with them
+// (ApplyDdsSecurity). Returns nullptr and sets *error on failure (missing
+// file, unknown profile, a security file missing, participant creation
+// refused, e.g. a certificate or document that does not verify). The
 // caller deletes the participant with
 // DomainParticipantFactory::get_instance()->delete_participant() after
 // deleting its entities.
 eprosima::fastdds::dds::DomainParticipant* CreateParticipantFromProfile(
     const std::string& path, const std::string& profile_name, uint32_t domain_id,
     std::string* error, eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
-    const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all());
+    const eprosima::fastdds::dds::StatusMask& mask = eprosima::fastdds::dds::StatusMask::all(),
+    const DdsSecurityFiles& security = {});
 
 // Parses a DDS domain id (decimal integer in 0..232, the range the RTPS
 // UDP port mapping allows) from text. Returns false and sets *error otherwise.
