@@ -97,3 +97,7 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+
+# DDS Security (issue 13): a test PKI made by config/dds/secure/make_pki.sh
+# with openssl at test time; domain ids 216..232.
+rw_station_test(security_access 216 120 NEEDS_DAEMON)
