@@ -101,3 +101,8 @@ rw_station_test(many_objects 108 120 NEEDS_DAEMON)
 # DDS Security (issue 13): a test PKI made by config/dds/secure/make_pki.sh
 # with openssl at test time; domain ids 216..232.
 rw_station_test(security_access 216 120 NEEDS_DAEMON)
+rw_station_test(security_capture 217 120 NEEDS_DAEMON)
+if(TEST integration_security_capture)
+  # 77: tcpdump missing or not allowed to capture (the test says which).
+  set_tests_properties(integration_security_capture PROPERTIES SKIP_RETURN_CODE 77)
+endif()
