@@ -20,6 +20,14 @@ dds:
   profile_file: dds/loopback.xml   # --dds-profile, then $RW_DDS_PROFILE, override.
   profile_name: rotorwash_loopback
 
+security:                  # DDS Security: all six files or none ("" = off). README.md,
+  identity_ca: ""          # "DDS Security"; config/dds/secure/make_pki.sh makes a test set.
+  identity_certificate: "" # This daemon's certificate, signed by identity_ca.
+  private_key: ""          # Its private key (mode 0600).
+  permissions_ca: ""       # Signs governance and permissions.
+  governance: ""           # Signed governance (.p7s), e.g. of config/dds/secure/governance.xml.
+  permissions: ""          # Signed permissions (.p7s) granting this daemon's subject.
+
 frame:
   clock: realtime          # realtime | driven.
   rate_hz: 0               # 0 = blade passage of the fastest rotor present (UH-60A: 17.2 Hz).
