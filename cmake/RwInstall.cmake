@@ -39,6 +39,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/aircraft/
         DESTINATION ${RW_INSTALL_CONFIG_DIR}/aircraft FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/dds/
         DESTINATION ${RW_INSTALL_CONFIG_DIR}/dds FILES_MATCHING PATTERN "*.xml")
+# DDS Security: the templates (above, dds/secure/*.xml) and the script that
+# signs them, which reads the templates from its own directory.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/config/dds/secure/make_pki.sh
+        DESTINATION ${RW_INSTALL_CONFIG_DIR}/dds/secure)
 foreach(dir scenarios points)
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/config/${dir})
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/${dir}/
