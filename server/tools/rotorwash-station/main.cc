@@ -8,6 +8,7 @@
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
 //                     [--max-sim-time S] [--realtime]
 //                     [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]
+//                     [--security FILE]
 //   rotorwash-station check SCRIPT.yaml
 //   rotorwash-station watch ...   (watch.h)
 //   rotorwash-station replay ...  (replay.h)
@@ -28,6 +29,8 @@
 //                   on a terminal, plain lines otherwise), screen, plain, none
 //   --web           serve the web view on PORT (0: any free port; the address
 //                   goes to stderr); --web-bind the address (default 127.0.0.1)
+//   --security      DDS Security: a YAML file whose section security: names the
+//                   six files (rw/server/dds_security.h); default: no security
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command
@@ -66,6 +69,7 @@ const char* kUsage =
     "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
     "                         [--max-sim-time S] [--realtime]\n"
     "                         [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]\n"
+    "                         [--security FILE]\n"
     "       rotorwash-station check SCRIPT.yaml\n"
     "       rotorwash-station watch [--record FILE|DIR] [--domain N] [--duration S] ...\n"
     "       rotorwash-station replay FILE.sqlite [--domain N] [--rate X] [--inputs] ...\n"
@@ -115,7 +119,7 @@ int main(int argc, char** argv) {
                                : rw::station::RunWatch(rest, &g_stop);
   }
   if (command != "run" && command != "check") return BadInput("unknown command \"" + command + "\"");
-  std::string script_path, record_dir, profile = rw::server::DefaultDdsProfilePath();
+  std::string script_path, record_dir, security, profile = rw::server::DefaultDdsProfilePath();
   uint32_t domain = 0;
   bool record_inputs = false;
   std::optional<double> max_sim_time;
@@ -149,6 +153,8 @@ int main(int argc, char** argv) {
       max_sim_time = t;
     } else if (a == "--realtime") {
       realtime = true;
+    } else if (a == "--security") {
+      if (!value(&security)) return BadInput("--security needs a file");
     } else if (a == "--record-inputs") {
       record_inputs = true;
     } else if (a == "--skip") {
@@ -184,7 +190,7 @@ int main(int argc, char** argv) {
   if (script_path.empty()) return BadInput("no script given");
   if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time ||
                              realtime || view_given || views_options.web_port >= 0 ||
-                             web_bind_given)) {
+                             web_bind_given || !security.empty())) {
     return BadInput("check takes only the script");
   }
   if (web_bind_given && views_options.web_port < 0) return BadInput("--web-bind needs --web PORT");
@@ -249,6 +255,8 @@ int main(int argc, char** argv) {
     options.record_inputs = record_inputs;
     options.writer_qos = script.value().writer_qos;
     options.live = &live;
+    options.security_file = security;
+    options.used_topics = script.value().used_topics;
     auto dds = rw::station::StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
       views.value().reset();

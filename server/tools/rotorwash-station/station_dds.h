@@ -4,6 +4,8 @@
 // every sample (and every dispose / unregister) to the Recorder and, if one is
 // given, to the LiveModel of the views, which also sees the aircraft and
 // persons this station writes.
+// With a security file the participant uses DDS Security, and only the
+// writers its permissions allow exist.
 //
 // Thread safety: Write*, Dispose and Matched are called from the player
 // thread (and feed the LiveModel from it); the readers' listeners run on Fast
@@ -15,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "live_model.h"
 #include "recorder.h"
@@ -33,6 +36,12 @@ class StationDds {
     LiveModel* live = nullptr;  // If set: fed every sample received and every aircraft /
                                 // person written or disposed; must outlive the object.
     bool create_writers = true;  // false: no writers at all (watch: publishes nothing).
+    // DDS Security file (rw::server::LoadDdsSecurityFile); "" = no security.
+    std::string security_file;
+    // The input topics the script writes. With DDS Security, a writer that
+    // access control refuses is an error for these topics and is left out
+    // (with a note) for the others, so a read-only identity can still record.
+    std::vector<InputTopic> used_topics;
   };
 
   // Creates the participant and every entity. recorder must outlive the
