@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 namespace rw::core {
 namespace {
@@ -94,7 +96,37 @@ FreeJetPoint FreeJet(const JetSource& jet, const JetExitState& x, const JetEnvir
   return p;
 }
 
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
 }  // namespace
+
+Status ValidateJetSpec(const JetSpec& jet) {
+  const std::string p = "jet '" + jet.name + "': ";
+  if (jet.name.empty()) return Status::Error("jet: name must not be empty");
+  if (!jet.exit_offset_m.allFinite()) return Status::Error(p + "exit_offset_m must be finite");
+  if (!jet.direction.allFinite() || std::abs(jet.direction.norm() - 1.0) > 1e-6) {
+    return Status::Error(p + "direction must be a unit vector, got norm " + Num(jet.direction.norm()));
+  }
+  // 20 m is beyond any lift jet (the F-35B's lift fan is 1.3 m): a larger
+  // value is a unit mistake.
+  if (!(jet.exit_diameter_m > 0.0 && jet.exit_diameter_m <= 20.0)) {
+    return Status::Error(p + "exit_diameter_m must be in (0, 20] m, got " + Num(jet.exit_diameter_m));
+  }
+  if (!(jet.thrust_share >= 0.0 && jet.thrust_share <= 1.0)) {
+    return Status::Error(p + "thrust_share must be in [0, 1], got " + Num(jet.thrust_share));
+  }
+  // From the cold air of a fan on a polar day to above any afterburning
+  // exhaust (about 2000 K).
+  if (!(jet.exit_temperature_k >= 150.0 && jet.exit_temperature_k <= 2500.0)) {
+    return Status::Error(p + "exit_temperature_k must be in [150, 2500] K, got " +
+                         Num(jet.exit_temperature_k));
+  }
+  return Status::Ok();
+}
 
 JetExitState ExitState(const JetSource& jet, const JetEnvironment& env) {
   assert(jet.exit_diameter_m > 0.0 && jet.thrust_n > 0.0 && jet.exit_temperature_k > 0.0);

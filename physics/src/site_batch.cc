@@ -1,5 +1,6 @@
 // The evaluator adapters of the site pipeline (site_internal.h): frozen
-// external sources for a wake step, and the one batch of a frame.
+// external sources for a wake step, and the one batch of a frame (wake
+// segments, lift jets, freestream).
 #include <cassert>
 #include <chrono>
 
@@ -22,12 +23,15 @@ void WithExternalSources::Evaluate(const core::SegmentSet& sources, core::CoreMo
 }
 
 BatchFlow::BatchFlow(core::InducedVelocityEvaluator* evaluator, const core::SegmentSet* sources,
-                     core::CoreModel core_model, Eigen::Vector3d freestream,
+                     core::CoreModel core_model, const std::vector<core::JetSource>* jets,
+                     core::JetEnvironment jet_environment, Eigen::Vector3d freestream,
                      const Eigen::Matrix3Xd* extra_points, int extra_count,
                      Eigen::Matrix3Xd* batch_points, Eigen::Matrix3Xd* batch_velocity)
     : evaluator_(evaluator),
       sources_(sources),
       core_model_(core_model),
+      jets_(jets),
+      jet_environment_(jet_environment),
       freestream_(std::move(freestream)),
       extra_points_(extra_points),
       extra_count_(extra_count),
@@ -42,6 +46,7 @@ void BatchFlow::EvaluateInto(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
   } else {
     evaluator_->Evaluate(*sources_, core_model_, points, velocities);
   }
+  if (!jets_->empty()) core::AddJetFlow(*jets_, jet_environment_, points, velocities);
   velocities.colwise() += freestream_;
   evaluation_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

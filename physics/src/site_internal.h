@@ -12,6 +12,7 @@
 #include "rw/core/flow_field.h"
 #include "rw/core/hazard.h"
 #include "rw/core/induced_velocity.h"
+#include "rw/core/jet.h"
 #include "rw/core/segments.h"
 #include "rw/core/wake.h"
 #include "rw/physics/site.h"
@@ -41,14 +42,16 @@ class WithExternalSources final : public core::InducedVelocityEvaluator {
   core::SegmentSet combined_;
 };
 
-// The flow the world sees in a frame: its first request evaluates the
+// The flow the world sees in a frame: the rotor wakes' segments, the lift
+// jets and the freestream at every point. Its first request evaluates the
 // world's points together with the frame's other points (grid slice,
 // personnel, queries) in one batch; later requests (flow_every_substep)
 // evaluate the world's points alone.
 class BatchFlow final : public core::FlowField {
  public:
   BatchFlow(core::InducedVelocityEvaluator* evaluator, const core::SegmentSet* sources,
-            core::CoreModel core_model, Eigen::Vector3d freestream,
+            core::CoreModel core_model, const std::vector<core::JetSource>* jets,
+            core::JetEnvironment jet_environment, Eigen::Vector3d freestream,
             const Eigen::Matrix3Xd* extra_points, int extra_count, Eigen::Matrix3Xd* batch_points,
             Eigen::Matrix3Xd* batch_velocity);
   void Velocity(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
@@ -68,6 +71,8 @@ class BatchFlow final : public core::FlowField {
   core::InducedVelocityEvaluator* evaluator_;
   const core::SegmentSet* sources_;
   core::CoreModel core_model_;
+  const std::vector<core::JetSource>* jets_;
+  core::JetEnvironment jet_environment_;
   Eigen::Vector3d freestream_;
   const Eigen::Matrix3Xd* extra_points_;
   int extra_count_;
@@ -79,15 +84,18 @@ class BatchFlow final : public core::FlowField {
   double evaluation_s_ = 0.0;
 };
 
-// The wake of one aircraft (or of one that left and is fading out).
+// The wake of one aircraft (or of one that left and is fading out): the
+// free-vortex wake of its rotors and the state of its lift jets.
 struct WakeSlot {
   std::string aircraft_id;
   const core::AircraftType* type = nullptr;  // Into the model's catalog.
-  double turns = 0.0;                        // Chosen once, at creation.
+  double turns = 0.0;                        // Chosen once, at creation (0 without rotors).
   int release_steps_per_convection_step = 1; // Chosen once, at creation.
-  std::unique_ptr<core::WakeModel> model;
-  std::unique_ptr<core::WakeState> state;
+  std::unique_ptr<core::WakeModel> model;    // Null for a type without rotors.
+  std::unique_ptr<core::WakeState> state;    // Null for a type without rotors.
+  // aircraft[0]: its pose; per rotor thrust and speed (empty without rotors).
   core::WakeInputs inputs;
+  double gross_weight_n = 0.0;  // Weight its jets carry (N), from the last input.
   bool fading = false;          // The aircraft left (or changed type): fading out.
   double fade_elapsed_s = 0.0;  // Time since the fade started (s).
   bool seen = false;            // Scratch: present in this frame's inputs.
@@ -121,6 +129,7 @@ struct SiteState::Impl {
   // Scratch, kept between frames so that their capacity is reused.
   core::SegmentSet all_segments;
   core::SegmentSet external;
+  std::vector<core::JetSource> jets;  // Every slot's lift jets this frame (faded).
   Eigen::Matrix3Xd extra_points;
   Eigen::Matrix3Xd batch_points;
   Eigen::Matrix3Xd batch_velocity;
@@ -138,6 +147,7 @@ struct SiteSnapshotData {
     int release_steps_per_convection_step = 1;
     std::unique_ptr<core::WakeState> state;
     core::WakeInputs inputs;
+    double gross_weight_n = 0.0;
     bool fading = false;
     double fade_elapsed_s = 0.0;
   };

@@ -104,14 +104,24 @@ Status ValidateConfig(const SiteConfig& c) {
         return Status::Error("aircraft_types: type '" + t.name + "' given twice");
       }
     }
-    if (!(t.BladePassageHz() > 0.0)) {
+    if (t.rotors.empty() && t.jets.empty()) {
+      return Status::Error("aircraft type '" + t.name + "' has neither rotors nor jets");
+    }
+    if (!t.rotors.empty() && !(t.BladePassageHz() > 0.0)) {
       return Status::Error("aircraft type '" + t.name + "' has no blade-passage rate");
     }
-    core::WakeParams params = c.wake;
-    params.turns = c.wake_policy.min_turns;
-    params.release_steps_per_convection_step = std::max(1, c.wake.release_steps_per_convection_step);
-    if (const auto wake = core::WakeModel::Create({t}, params); !wake.ok()) {
-      return wake.status().WithContext("aircraft type '" + t.name + "': wake");
+    for (const core::JetSpec& j : t.jets) {
+      if (Status s = core::ValidateJetSpec(j); !s.ok()) {
+        return s.WithContext("aircraft type '" + t.name + "'");
+      }
+    }
+    if (!t.rotors.empty()) {
+      core::WakeParams params = c.wake;
+      params.turns = c.wake_policy.min_turns;
+      params.release_steps_per_convection_step = std::max(1, c.wake.release_steps_per_convection_step);
+      if (const auto wake = core::WakeModel::Create({t}, params); !wake.ok()) {
+        return wake.status().WithContext("aircraft type '" + t.name + "': wake");
+      }
     }
   }
   if (c.hazard.enabled) {
@@ -191,12 +201,12 @@ double SiteFramePeriod(const SiteModel& model, const SiteState& state, const Fra
   if (inputs != nullptr) {
     for (const AircraftInput& a : inputs->aircraft) {
       if (const core::AircraftType* t = model.FindType(a.type_name)) {
-        rate = std::max(rate, t->BladePassageHz());
+        rate = std::max(rate, t->FrameRateHz());
       }
     }
   } else {
     for (const auto& w : state.impl().wakes) {
-      if (!w->fading) rate = std::max(rate, w->type->BladePassageHz());
+      if (!w->fading) rate = std::max(rate, w->type->FrameRateHz());
     }
   }
   return rate > 0.0 ? 1.0 / rate : 1.0 / c.idle_frame_rate_hz;
@@ -339,14 +349,19 @@ core::Result<std::unique_ptr<WakeSlot>> NewWakeSlot(const SiteModel& model,
   slot->type = &type;
   slot->turns = SiteWakeTurns(model.config(), type, input.pose.position, input.gross_weight_n, rho_kg_m3);
   int k = model.config().wake.release_steps_per_convection_step;
-  if (k <= 0) {
+  if (k <= 0 && !type.rotors.empty()) {
     // One convection step per frame: the release steps one frame holds.
     double omega = 0.0;
     for (const core::RotorSpec& r : type.rotors) omega = std::max(omega, r.rotor_speed_rad_s);
     const double wake_step = model.config().wake.azimuth_step_rad / omega;
     k = std::clamp(static_cast<int>(std::lround(dt / wake_step)), 1, 64);
   }
-  slot->release_steps_per_convection_step = k;
+  slot->release_steps_per_convection_step = std::max(1, k);
+  if (type.rotors.empty()) {
+    // Jets only: no wake, the pose alone (SetSlotInputs fills it).
+    slot->inputs.aircraft.resize(1);
+    return slot;
+  }
   core::Result<std::unique_ptr<core::WakeModel>> wake = BuildSlotWakeModel(model, type, slot->turns, k);
   if (!wake.ok()) return wake.status();
   slot->model = std::move(wake).value();
@@ -361,6 +376,7 @@ void SetSlotInputs(const AircraftInput& input, const core::WakeEnvironment& envi
   in.aircraft[0] = input.pose;
   const double weight = input.gross_weight_n > 0.0 ? input.gross_weight_n
                                                    : slot->type->default_gross_weight_n;
+  slot->gross_weight_n = weight;
   for (size_t r = 0; r < slot->type->rotors.size(); ++r) {
     const core::RotorSpec& spec = slot->type->rotors[r];
     const bool has_speed = r < input.rotor_speed_rad_s.size() && input.rotor_speed_rad_s[r] > 0.0;

@@ -115,6 +115,7 @@ bool WakeFilaments(const SiteState& state, std::string_view aircraft_id,
   out->clear();
   for (const auto& w : state.impl().wakes) {
     if (w->fading || w->aircraft_id != aircraft_id) continue;
+    if (w->model == nullptr) return true;  // Jets only: no filaments.
     const int live = w->state->live_segments_per_filament();
     out->resize(w->model->filament_count());
     for (int f = 0; f < w->model->filament_count(); ++f) {
@@ -143,8 +144,9 @@ void SaveState(const SiteState& state, SiteSnapshot* snapshot) {
     rec.type_name = w->type->name;
     rec.turns = w->turns;
     rec.release_steps_per_convection_step = w->release_steps_per_convection_step;
-    rec.state = std::make_unique<core::WakeState>(*w->state);
+    if (w->state) rec.state = std::make_unique<core::WakeState>(*w->state);
     rec.inputs = w->inputs;
+    rec.gross_weight_n = w->gross_weight_n;
     rec.fading = w->fading;
     rec.fade_elapsed_s = w->fade_elapsed_s;
   }
@@ -171,12 +173,15 @@ core::Status RestoreState(const SiteModel& model, const SiteSnapshot& snapshot, 
     slot->type = type;
     slot->turns = rec.turns;
     slot->release_steps_per_convection_step = rec.release_steps_per_convection_step;
-    core::Result<std::unique_ptr<core::WakeModel>> wake =
-        BuildSlotWakeModel(model, *type, rec.turns, rec.release_steps_per_convection_step);
-    if (!wake.ok()) return wake.status().WithContext("restore: wake of '" + rec.aircraft_id + "'");
-    slot->model = std::move(wake).value();
-    slot->state = std::make_unique<core::WakeState>(*rec.state);
+    if (!type->rotors.empty()) {
+      core::Result<std::unique_ptr<core::WakeModel>> wake =
+          BuildSlotWakeModel(model, *type, rec.turns, rec.release_steps_per_convection_step);
+      if (!wake.ok()) return wake.status().WithContext("restore: wake of '" + rec.aircraft_id + "'");
+      slot->model = std::move(wake).value();
+      slot->state = std::make_unique<core::WakeState>(*rec.state);
+    }
     slot->inputs = rec.inputs;
+    slot->gross_weight_n = rec.gross_weight_n;
     slot->fading = rec.fading;
     slot->fade_elapsed_s = rec.fade_elapsed_s;
     wakes.push_back(std::move(slot));
@@ -205,6 +210,7 @@ const World& SiteWorld(const SiteState& state) { return *state.impl().world; }
 SiteWakeCounters WakeCounters(const SiteState& state) {
   SiteWakeCounters c;
   for (const auto& w : state.impl().wakes) {
+    if (w->state == nullptr) continue;
     c.nonfinite_nodes += w->state->nonfinite_nodes();
     c.cut_segments += w->state->cut_segments();
   }

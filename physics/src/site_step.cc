@@ -1,5 +1,5 @@
 // One frame of a site (rw/physics/site.h, Step): aircraft to wakes, wake
-// steps, the one evaluation batch, the world step, the hazard.
+// steps, the lift jets, the one evaluation batch, the world step, the hazard.
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -87,6 +87,10 @@ void UpdateWakes(const SiteModel& model, SiteState::Impl& s, const FrameInputs& 
 void CollectSegments(const SiteModel& model, SiteState::Impl& s) {
   int total = 0;
   for (auto& w : s.wakes) {
+    if (w->model == nullptr) {
+      w->segments.Clear();
+      continue;
+    }
     core::BuildWakeSegments(*w->model, *w->state, &w->segments);
     total += w->segments.size();
   }
@@ -107,6 +111,7 @@ void StepWakes(const SiteModel& model, SiteState::Impl& s, double dt) {
   evaluator.set_external(nullptr);
   for (size_t i = 0; i < s.wakes.size(); ++i) {
     WakeSlot& w = *s.wakes[i];
+    if (w.model == nullptr) continue;  // Jets only: nothing to convect.
     if (s.wakes.size() > 1) {
       s.external.Reserve(s.all_segments.size());
       int at = 0;
@@ -120,6 +125,29 @@ void StepWakes(const SiteModel& model, SiteState::Impl& s, double dt) {
       evaluator.set_external(&s.external);
     }
     core::StepWake(*w.model, w.inputs, *w.state, evaluator, dt);
+  }
+}
+
+// Places every slot's lift jets at its aircraft's pose, with thrust
+// thrust_share x gross weight, faded like its wake's circulation (a jet
+// wash with no wake to convect: a departed aircraft's jets fade in place).
+void CollectJets(const SiteModel& model, SiteState::Impl& s) {
+  s.jets.clear();
+  for (const auto& w : s.wakes) {
+    const core::AircraftPose& p = w->inputs.aircraft[0];
+    const Eigen::Matrix3d r = p.orientation.normalized().toRotationMatrix();
+    const double fade = w->FadeFactor(model.config().fade_out_s);
+    for (const core::JetSpec& j : w->type->jets) {
+      const double thrust = j.thrust_share * w->gross_weight_n * fade;
+      if (!(thrust > 0.0)) continue;
+      core::JetSource src;
+      src.exit_m = p.position + r * j.exit_offset_m;
+      src.direction = (r * j.direction).normalized();
+      src.exit_diameter_m = j.exit_diameter_m;
+      src.thrust_n = thrust;
+      src.exit_temperature_k = j.exit_temperature_k;
+      s.jets.push_back(src);
+    }
   }
 }
 
@@ -234,14 +262,18 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
   UpdateWakes(model, s, inputs, dt, out);
   StepWakes(model, s, dt);
   CollectSegments(model, s);
+  CollectJets(model, s);
   const Clock::time_point t1 = Clock::now();
 
   // 4-5. The one evaluation batch, made inside the world's step.
   int extra_count = 0;
   const std::pair<int, int> slice = LayOutExtraPoints(model, s, inputs, dt, &extra_count, out);
   SetHooks(s);
-  BatchFlow flow(s.field_evaluator.get(), &s.all_segments, c.wake.core_model,
-                 s.environment.Freestream(), &s.extra_points, extra_count, &s.batch_points,
+  core::JetEnvironment jet_environment;
+  jet_environment.air_density_kg_m3 = s.environment.air_density_kg_m3;
+  jet_environment.deck_height_m = s.environment.deck_height_m;
+  BatchFlow flow(s.field_evaluator.get(), &s.all_segments, c.wake.core_model, &s.jets,
+                 jet_environment, s.environment.Freestream(), &s.extra_points, extra_count, &s.batch_points,
                  &s.batch_velocity);
   s.world->Step(flow, dt);
   const Clock::time_point t2 = Clock::now();
@@ -304,7 +336,7 @@ void Step(const SiteModel& model, SiteState& state, const FrameInputs& inputs, d
   out->frame_period_s = dt;
   out->aircraft_count = static_cast<int>(s.wakes.size());
   int elements = 0;
-  for (const auto& w : s.wakes) elements += w->state->segment_count();
+  for (const auto& w : s.wakes) elements += w->state ? w->state->segment_count() : 0;
   out->wake_elements = elements;
   out->eval_points = flow.batch_size();
   const Clock::time_point t5 = Clock::now();

@@ -33,7 +33,7 @@ class TypeParser : public YamlFields {
   bool Parse(const YAML::Node& root, const std::string& expected_name,
              core::AircraftType* out) {
     if (!root.IsMap()) return Fail("", "the top level must be a map of fields");
-    if (!CheckKeys(root, "", {"name", "default_gross_weight_n", "hook_offset_m", "rotors"})) {
+    if (!CheckKeys(root, "", {"name", "default_gross_weight_n", "hook_offset_m", "rotors", "jets"})) {
       return false;
     }
     core::AircraftType type;
@@ -50,24 +50,42 @@ class TypeParser : public YamlFields {
     if (!GetVector(root, "hook_offset_m", "", &type.hook_offset_m)) return false;
 
     const YAML::Node rotors = root["rotors"];
-    if (!rotors) return Fail("rotors", "missing required field");
-    if (!rotors.IsSequence() || rotors.size() == 0) {
-      return Fail("rotors", "must be a non-empty list of rotors");
-    }
+    const YAML::Node jets = root["jets"];
+    if (!rotors && !jets) return Fail("rotors", "missing required field (or give jets)");
     double share_sum = 0.0;
     std::set<std::string> names;
-    for (std::size_t i = 0; i < rotors.size(); ++i) {
-      const std::string prefix = "rotors[" + std::to_string(i) + "].";
-      core::RotorSpec rotor;
-      if (!ParseRotor(rotors[i], prefix, &rotor)) return false;
-      if (!names.insert(rotor.name).second) {
-        return Fail(prefix + "name", "duplicate rotor name \"" + rotor.name + "\"");
+    if (rotors) {
+      if (!rotors.IsSequence() || rotors.size() == 0) {
+        return Fail("rotors", "must be a non-empty list of rotors");
       }
-      share_sum += rotor.thrust_share;
-      type.rotors.push_back(std::move(rotor));
+      for (std::size_t i = 0; i < rotors.size(); ++i) {
+        const std::string prefix = "rotors[" + std::to_string(i) + "].";
+        core::RotorSpec rotor;
+        if (!ParseRotor(rotors[i], prefix, &rotor)) return false;
+        if (!names.insert(rotor.name).second) {
+          return Fail(prefix + "name", "duplicate rotor name \"" + rotor.name + "\"");
+        }
+        share_sum += rotor.thrust_share;
+        type.rotors.push_back(std::move(rotor));
+      }
+    }
+    if (jets) {
+      if (!jets.IsSequence() || jets.size() == 0) {
+        return Fail("jets", "must be a non-empty list of jets");
+      }
+      for (std::size_t i = 0; i < jets.size(); ++i) {
+        const std::string prefix = "jets[" + std::to_string(i) + "].";
+        core::JetSpec jet;
+        if (!ParseJet(jets[i], prefix, &jet)) return false;
+        if (!names.insert(jet.name).second) {
+          return Fail(prefix + "name", "duplicate rotor or jet name \"" + jet.name + "\"");
+        }
+        share_sum += jet.thrust_share;
+        type.jets.push_back(std::move(jet));
+      }
     }
     if (std::abs(share_sum - 1.0) > kThrustShareTolerance) {
-      return Fail("rotors[*].thrust_share",
+      return Fail(type.jets.empty() ? "rotors[*].thrust_share" : "rotors[*].thrust_share + jets[*].thrust_share",
                   "the thrust shares must sum to 1 (got " + FormatNumber(share_sum) + ")");
     }
     *out = std::move(type);
@@ -75,6 +93,34 @@ class TypeParser : public YamlFields {
   }
 
  private:
+  bool ParseJet(const YAML::Node& node, const std::string& p, core::JetSpec* j) {
+    if (!node.IsMap()) return Fail(p.substr(0, p.size() - 1), "must be a map of jet fields");
+    if (!CheckKeys(node, p,
+                   {"name", "exit_offset_m", "direction", "exit_diameter_m", "thrust_share",
+                    "exit_temperature_k"})) {
+      return false;
+    }
+    if (!GetString(node, "name", p, &j->name)) return false;
+    if (j->name.empty()) return Fail(p + "name", "must not be empty");
+    if (!GetVector(node, "exit_offset_m", p, &j->exit_offset_m)) return false;
+    if (!GetVector(node, "direction", p, &j->direction)) return false;
+    const double norm = j->direction.norm();
+    // Anything shorter than 1e-9 is a typo (all zeros), not a direction.
+    if (!(norm > 1e-9)) return Fail(p + "direction", "must be a non-zero vector");
+    j->direction /= norm;
+    if (!GetDouble(node, "exit_diameter_m", p, &j->exit_diameter_m)) return false;
+    if (!GetDouble(node, "thrust_share", p, &j->thrust_share)) return false;
+    if (!GetDouble(node, "exit_temperature_k", p, &j->exit_temperature_k)) return false;
+    // One set of bounds for the catalog and the site (core::ValidateJetSpec):
+    // its message, after "jet '<name>': ", starts with the field name.
+    if (core::Status st = core::ValidateJetSpec(*j); !st.ok()) {
+      const std::string m = st.message();
+      const std::size_t at = m.find("': ");
+      return Fail(p.substr(0, p.size() - 1), at == std::string::npos ? m : m.substr(at + 3));
+    }
+    return true;
+  }
+
   bool ParseRotor(const YAML::Node& node, const std::string& p, core::RotorSpec* r) {
     if (!node.IsMap()) return Fail(p.substr(0, p.size() - 1), "must be a map of rotor fields");
     if (!CheckKeys(node, p,

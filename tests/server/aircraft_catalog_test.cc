@@ -314,3 +314,121 @@ TEST_F(MalformedCatalogTest, EmptyOrMissingDirectory) {
 }
 
 }  // namespace
+
+namespace jets {
+
+using rw::core::JetSpec;
+
+// The two jet-borne types: shares sum to 1, the lift thrusts balance about
+// the reference point (the centre of gravity each file places them around:
+// the moment arm sum share x offset within 0.02 m, the rounding of the
+// estimated positions), the exits below it pointing down, and the F-35B's
+// shares are the published LiftSystem split.
+TEST(AircraftCatalog, JetTypesLoadAndBalance) {
+  const std::map<std::string, AircraftType> catalog = LoadShipped();
+  for (const char* name : {"F-35B", "AV-8B"}) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(catalog.count(name), 1u);
+    const AircraftType& t = catalog.at(name);
+    EXPECT_TRUE(t.rotors.empty());
+    ASSERT_GE(t.jets.size(), 4u);
+    double share = 0.0;
+    Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+    for (const JetSpec& j : t.jets) {
+      share += j.thrust_share;
+      moment += j.thrust_share * j.exit_offset_m.head<2>();
+      EXPECT_NEAR(j.direction.norm(), 1.0, 1e-12);
+      EXPECT_LT(j.direction.z(), -0.9);
+      EXPECT_LT(j.exit_offset_m.z(), 0.0);
+    }
+    EXPECT_NEAR(share, 1.0, 1e-6);
+    EXPECT_LT(moment.norm(), 0.02);
+    EXPECT_DOUBLE_EQ(t.FrameRateHz(), AircraftType::kJetFrameRateHz);
+  }
+  const AircraftType& f35 = catalog.at("F-35B");
+  EXPECT_NEAR(f35.jets.at(0).thrust_share, 20000.0 / 41900.0, 1e-6);
+  EXPECT_NEAR(f35.jets.at(1).thrust_share, 18000.0 / 41900.0, 1e-6);
+  EXPECT_NEAR(f35.jets.at(2).thrust_share, 1950.0 / 41900.0, 1e-6);
+  EXPECT_NEAR(f35.jets.at(0).exit_diameter_m, 50.0 * 0.0254, 1e-3);
+  // The hover weight is below what the lift system gives (41,900 lbf).
+  EXPECT_LT(f35.default_gross_weight_n, 41900.0 * kNewtonPerLbf);
+}
+
+// A valid jets-only file; the malformed cases edit one line of it.
+const char kValidJets[] = R"(name: JET
+default_gross_weight_n: 50000.0
+hook_offset_m: [0.0, 0.0, -1.0]
+jets:
+  - name: front
+    exit_offset_m: [1.0, 0.0, -0.5]
+    direction: [0.0, 0.0, -2.0]
+    exit_diameter_m: 0.5
+    thrust_share: 0.5
+    exit_temperature_k: 300.0
+  - name: rear
+    exit_offset_m: [-1.0, 0.0, -0.5]
+    direction: [0.0, 0.0, -1.0]
+    exit_diameter_m: 0.5
+    thrust_share: 0.5
+    exit_temperature_k: 900.0
+)";
+
+class MalformedJetCatalogTest : public MalformedCatalogTest {
+ protected:
+  std::string WriteJets(const std::string& from, const std::string& to) {
+    std::string text = kValidJets;
+    if (!from.empty()) {
+      const std::size_t pos = text.find(from);
+      EXPECT_NE(pos, std::string::npos) << from;
+      text.replace(pos, from.size(), to);
+    }
+    const fs::path path = dir_ / "JET.yaml";
+    std::ofstream(path) << text;
+    return path.string();
+  }
+};
+
+TEST_F(MalformedJetCatalogTest, ValidJetsLoad) {
+  WriteJets("", "");
+  std::map<std::string, AircraftType> catalog;
+  std::string error;
+  ASSERT_TRUE(rw::server::LoadAircraftCatalog(dir_.string(), &catalog, &error)) << error;
+  const AircraftType& t = catalog.at("JET");
+  ASSERT_EQ(t.jets.size(), 2u);
+  EXPECT_NEAR(t.jets[0].direction.z(), -1.0, 1e-15);  // [0, 0, -2] normalized.
+  EXPECT_EQ(t.jets[1].exit_temperature_k, 900.0);
+}
+
+TEST_F(MalformedJetCatalogTest, BadJetFieldsAreNamed) {
+  const struct {
+    const char* from;
+    const char* to;
+    const char* field;
+  } cases[] = {
+      {"exit_diameter_m: 0.5\n    thrust_share: 0.5\n    exit_temperature_k: 300.0",
+       "exit_diameter_m: -0.5\n    thrust_share: 0.5\n    exit_temperature_k: 300.0", "exit_diameter_m"},
+      {"exit_temperature_k: 900.0", "exit_temperature_k: 9000.0", "exit_temperature_k"},
+      {"direction: [0.0, 0.0, -2.0]", "direction: [0.0, 0.0, 0.0]", "jets[0].direction"},
+      {"    exit_diameter_m: 0.5\n    thrust_share: 0.5\n    exit_temperature_k: 900.0",
+       "    thrust_share: 0.5\n    exit_temperature_k: 900.0", "jets[1].exit_diameter_m"},
+      {"exit_temperature_k: 900.0", "exit_temperature_k: 900.0\n    nozzle: 1", "jets[1].nozzle"},
+      {"thrust_share: 0.5\n    exit_temperature_k: 900.0", "thrust_share: 0.4\n    exit_temperature_k: 900.0",
+       "thrust_share"},
+      {"name: rear", "name: front", "duplicate"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.to);
+    const std::string file = WriteJets(c.from, c.to);
+    ExpectNames(LoadError(), file, {c.field});
+  }
+}
+
+TEST_F(MalformedJetCatalogTest, NeitherRotorsNorJets) {
+  std::string text = kValidJets;
+  text.resize(text.find("jets:"));
+  const fs::path path = dir_ / "JET.yaml";
+  std::ofstream(path) << text;
+  ExpectNames(LoadError(), path.string(), {"rotors", "missing", "jets"});
+}
+
+}  // namespace jets

@@ -17,6 +17,8 @@
 #include <span>
 #include <string>
 
+#include "rw/core/status.h"
+
 namespace rw::core {
 
 // One lift jet of an aircraft type (catalog entry; body frame x forward,
@@ -99,6 +101,11 @@ struct JetExitState {
   double effective_diameter_m = 0.0;   // D_e = D sqrt(rho_j / rho_a) (Thring & Newby 1953).
   double core_length_m = 0.0;          // Potential core B D_e (6.26 D_e).
 };
+
+// Checks a catalog jet: a name, finite offset, non-zero direction (unit
+// within 1e-6), diameter in (0, 20] m, share in [0, 1], exit temperature in
+// [150, 2500] K. The message names the field.
+Status ValidateJetSpec(const JetSpec& jet);
 
 // Returns the exit state of a jet. REQUIRES: positive diameter, thrust,
 // temperatures and density.

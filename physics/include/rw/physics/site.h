@@ -7,10 +7,12 @@
 //      an aircraft no longer present fades out over SiteConfig::fade_out_s
 //      and is then dropped;
 //   3. advances every wake one frame, each seeing the others' segments of
-//      the start of the frame as frozen external sources;
-//   4. evaluates the flow at every point of the frame in ONE batch: the
-//      objects' aerodynamic control points, a slice of the hazard grid, the
-//      personnel and the flow-query points;
+//      the start of the frame as frozen external sources, and places every
+//      aircraft's lift jets (core/jet.h) at its pose;
+//   4. evaluates the flow (rotor wakes + lift jets + freestream) at every
+//      point of the frame in ONE batch: the objects' aerodynamic control
+//      points, a slice of the hazard grid, the personnel and the flow-query
+//      points;
 //   5. steps the ODE world with that flow;
 //   6. updates the hazard of the grid slice and of every person.
 // No DDS and no files: inputs and outputs are plain C++ structs (SI units,
@@ -265,7 +267,8 @@ double SiteWakeTurns(const SiteConfig& config, const core::AircraftType& type,
 
 // Returns the period (s) of the next frame: 1 / config.frame_rate_hz if set,
 // else one blade passage of the fastest rotor present (of the aircraft of
-// the last Step, or of `inputs` if given), else 1 / idle_frame_rate_hz.
+// the last Step, or of `inputs` if given; a type with jets only asks for
+// core::AircraftType::kJetFrameRateHz), else 1 / idle_frame_rate_hz.
 double SiteFramePeriod(const SiteModel& model, const SiteState& state,
                        const FrameInputs* inputs = nullptr);
 

@@ -3,12 +3,13 @@
 // core::AircraftType values. Bad files give a message naming the file, the
 // field and what is wrong; nothing is clamped or guessed.
 //
-// File format (all fields required, no other keys allowed; SI units; body frame
-// x forward, y left, z up, from the aircraft reference point):
+// File format (all fields required except that a type has rotors, jets or
+// both; no other keys allowed; SI units; body frame x forward, y left, z up,
+// from the aircraft reference point):
 //   name: UH-60A                       # must equal the file name without .yaml
 //   default_gross_weight_n: 97860.9    # N, > 0
 //   hook_offset_m: [0.0, 0.0, -2.6]    # cargo hook point, m
-//   rotors:                            # at least one
+//   rotors:                            # a non-empty list, if given
 //     - name: main                     # unique within the type
 //       hub_offset_m: [0.0, 0.0, 0.0]  # m
 //       shaft_axis: [0.0, 0.0, 1.0]    # non-zero; normalized when loaded
@@ -17,8 +18,15 @@
 //       blade_count: 4                 # integer >= 1
 //       rotor_speed_rad_s: 27.0        # > 0
 //       rotation_sense: 1              # +1 CCW about shaft_axis (right-hand rule), -1 CW
-//       thrust_share: 1.0              # in [0, 1]; the shares of a type sum to 1 (1e-6)
+//       thrust_share: 1.0              # in [0, 1]; rotor and jet shares of a type sum to 1 (1e-6)
 //       root_cutout: 0.2               # fraction of R, in [0, 1)
+//   jets:                              # lift jets (rw/core/jet.h), a non-empty list, if given
+//     - name: lift_fan                 # unique within the type (rotors and jets)
+//       exit_offset_m: [4.0, 0.0, -1.0]  # centre of the exit plane, m
+//       direction: [0.0, 0.0, -1.0]    # exhaust flow direction; non-zero, normalized when loaded
+//       exit_diameter_m: 1.3           # round exit of the same area, (0, 20] m
+//       thrust_share: 0.45             # in [0, 1]
+//       exit_temperature_k: 320        # [150, 2500] K
 //
 // Thread safety: the functions are reentrant (no shared state); they read files.
 #ifndef RW_SERVER_AIRCRAFT_CATALOG_H_
