@@ -204,8 +204,15 @@ void AddJetFlow(std::span<const JetSource> jets, const JetEnvironment& env,
       // radial velocity ~ r).
       const double b_hit = jet_constants::kSpreadRate * std::max(x.core_length_m, h);
       const double q = rho / b_hit;
-      const double u_m = c_u * std::sqrt(jet.thrust_n / env.air_density_kg_m3) / h_eff *
-                         std::pow(h_eff / rho, jet_constants::kWallJetDecayExponent) *
+      // The self-similar law, never faster than the jet arriving at the
+      // plane (its stagnation pressure rho_a U_c^2 / 2 drives the turn:
+      // Bernoulli), blended as law / (1 + (law / cap)^4)^(1/4), which leaves
+      // the law within 3e-5 where it is below a tenth of the cap.
+      const double law = c_u * std::sqrt(jet.thrust_n / env.air_density_kg_m3) / h_eff *
+                         std::pow(h_eff / rho, jet_constants::kWallJetDecayExponent);
+      const double cap = FreeJet(jet, x, env, h, 0.0).centreline_m_s;
+      const double ratio = law / cap;
+      const double u_m = law / std::sqrt(std::sqrt(1.0 + ratio * ratio * ratio * ratio)) *
                          (1.0 - std::exp(-q * q));
       const double delta = jet_constants::kWallJetThicknessAtH * h_eff *
                            std::pow(std::max(rho, b_hit) / h_eff,
