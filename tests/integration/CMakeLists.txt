@@ -53,6 +53,7 @@ rw_station_test(bad_inputs 103 120 NEEDS_DAEMON)
 rw_station_test(federation 104 150 NEEDS_DAEMON)
 rw_station_test(cable_swing 105 150 NEEDS_DAEMON)
 rw_station_test(realtime_rate 106 90 NEEDS_DAEMON SERIAL)
+rw_station_test(stovl_deck 109 150 NEEDS_DAEMON)
 
 # ---- systemd unit and install rules (branch systemd) ----------------------
 # `cmake --install` into a DESTDIR stage puts binaries, config, catalog, DDS
