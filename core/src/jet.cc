@@ -67,7 +67,7 @@ struct FreeJetPoint {
 };
 
 FreeJetPoint FreeJet(const JetSource& jet, const JetExitState& x, const JetEnvironment& env,
-                     double s, double r) {
+                     double s, double r, bool with_temperature) {
   FreeJetPoint p;
   if (s <= 0.0) return p;
   const double b = jc::kDecayConstant;
@@ -79,7 +79,7 @@ FreeJetPoint FreeJet(const JetSource& jet, const JetExitState& x, const JetEnvir
   const double q = r / p.half_width_m;
   p.velocity_m_s = p.centreline_m_s * std::exp(-kLn2 * q * q);
   const double dt_exit = jet.exit_temperature_k - env.ambient_temperature_k;
-  if (dt_exit != 0.0) {
+  if (with_temperature && dt_exit != 0.0) {
     // Enthalpy-excess flux rho_j cp U_j dT_j A carried by Gaussian velocity
     // and temperature profiles (half-widths b_u, b_T) in air of density rho_a:
     // rho_a cp U_c dT_c pi / (ln2 (1/b_u^2 + 1/b_T^2)).
@@ -178,7 +178,8 @@ void AddJetFlow(std::span<const JetSource> jets, const JetEnvironment& env,
       const Eigen::Vector3d d = p - jet.exit_m;
       const double s = d.dot(jet.direction);
       const double r = (d - s * jet.direction).norm();
-      const FreeJetPoint f = FreeJet(jet, x, env, s, r);
+      const bool with_t = temperature_excess_k != nullptr;
+      const FreeJetPoint f = FreeJet(jet, x, env, s, r, with_t);
       Eigen::Vector3d vf = f.velocity_m_s * jet.direction;
       dt += f.temperature_excess_k;
       const double h = DistanceToPlane(jet, env);
@@ -210,7 +211,7 @@ void AddJetFlow(std::span<const JetSource> jets, const JetEnvironment& env,
       // the law within 3e-5 where it is below a tenth of the cap.
       const double law = c_u * std::sqrt(jet.thrust_n / env.air_density_kg_m3) / h_eff *
                          std::pow(h_eff / rho, jet_constants::kWallJetDecayExponent);
-      const double cap = FreeJet(jet, x, env, h, 0.0).centreline_m_s;
+      const double cap = FreeJet(jet, x, env, h, 0.0, false).centreline_m_s;
       const double ratio = law / cap;
       const double u_m = law / std::sqrt(std::sqrt(1.0 + ratio * ratio * ratio * ratio)) *
                          (1.0 - std::exp(-q * q));
@@ -226,14 +227,14 @@ void AddJetFlow(std::span<const JetSource> jets, const JetEnvironment& env,
       ++wall_jets;
       wall_height = std::max(wall_height, h_eff);
       const double dt_exit = jet.exit_temperature_k - env.ambient_temperature_k;
-      if (dt_exit != 0.0 && u_m > 0.0) {
+      if (with_t && dt_exit != 0.0 && u_m > 0.0) {
         // Enthalpy-excess flux of the jet carried radially: rho_j U_j dT_j A
         // = rho_a 2 pi rho U_m delta dT_m Int(f g), at most the free jet's
         // centreline excess at the plane.
         const double area = 0.25 * kPi * jet.exit_diameter_m * jet.exit_diameter_m;
         const double flux = x.density_kg_m3 * x.velocity_m_s * dt_exit * area;
         double dt_m = flux / (env.air_density_kg_m3 * 2.0 * kPi * rho * u_m * delta * wi.fg);
-        const FreeJetPoint at_hit = FreeJet(jet, x, env, h, 0.0);
+        const FreeJetPoint at_hit = FreeJet(jet, x, env, h, 0.0, true);
         if (std::abs(dt_m) > std::abs(at_hit.temperature_excess_k)) dt_m = at_hit.temperature_excess_k;
         dt += dt_m * WallScalarProfile(eta);
       }
