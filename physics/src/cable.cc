@@ -135,6 +135,19 @@ void WorldImpl::SetHook(std::string_view id, const Vector3d& p, const Vector3d& 
   it->second.velocity = v;
   for (Object& o : objects_) {
     if (o.live && o.hook != nullptr && o.spec.attached_to == id) {
+      if (!o.hook_placed) {
+        // First sight of the hook: the cable, built at initial_position, is
+        // carried there whole (shape kept, moving with the hook).
+        const Vector3d shift = p - ToVec(dBodyGetPosition(o.hook));
+        for (dBodyID b : o.bodies) {
+          const Vector3d x = ToVec(dBodyGetPosition(b)) + shift;
+          dBodySetPosition(b, x.x(), x.y(), x.z());
+          dBodySetLinearVel(b, v.x(), v.y(), v.z());
+          dBodySetAngularVel(b, 0, 0, 0);
+        }
+        o.hook_placed = true;
+        o.probe_valid = false;
+      }
       dBodySetPosition(o.hook, p.x(), p.y(), p.z());
       dBodySetLinearVel(o.hook, v.x(), v.y(), v.z());
     }

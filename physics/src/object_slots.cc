@@ -55,6 +55,7 @@ core::Result<ObjectHandle> WorldImpl::Add(const ObjectSpec& spec) {
   const uintptr_t tag = index + 1;
   if (spec.shape == ShapeKind::kCable) {
     BuildCable(o, top);
+    o.hook_placed = top_known;
   } else {
     BuildRigid(o);
   }

@@ -74,6 +74,9 @@ struct Object {
   std::vector<dGeomID> geoms;
   std::vector<dJointID> joints;
   dBodyID hook = nullptr;          // Kinematic hook body (attached cable).
+  // An attached cable built before its hook was known (at initial_position)
+  // is moved whole to the hook by the first SetHook, not yanked there.
+  bool hook_placed = true;
   std::vector<AeroElement> elements;
   std::vector<BodyState> last_good;  // State at the start of the frame.
   core::NewtonianBlendModel aero_model;  // The panel and cable-link coefficient model.

@@ -37,6 +37,7 @@ void WorldImpl::Save(WorldSnapshot* s) const {
                                    o.probe_x.y(), o.probe_x.z()});
     s->data.push_back(static_cast<double>(o.rest_anchor.size()));
     for (const Vector3d& a : o.rest_anchor) s->data.insert(s->data.end(), {a.x(), a.y(), a.z()});
+    s->data.push_back(o.hook_placed ? 1.0 : 0.0);
     s->data.push_back(o.awake_timer);
     s->data.push_back(o.asleep ? 1.0 : 0.0);
     if (o.asleep) {
@@ -84,6 +85,7 @@ core::Status WorldImpl::Restore(const WorldSnapshot& s) {
       a = Vector3d(d[k], d[k + 1], d[k + 2]);
       k += 3;
     }
+    o.hook_placed = d[k++] != 0.0;
     o.awake_timer = d[k++];
     o.asleep = d[k++] != 0.0;
     o.sleep_load.clear();

@@ -204,6 +204,35 @@ TEST(Cable, HangsStraightDownAndFollowsTheHook) {
   EXPECT_NEAR((pose.position - nodes.col(20)).norm(), 0.0, 1e-9);  // Pose = free end.
 }
 
+TEST(Cable, ACableAddedBeforeItsHookIsKnownIsCarriedToItNotYanked) {
+  // Built at initial_position (5 m up) while its aircraft is unknown; the
+  // first SetHook, 20 m up and 30 m away, carries it there whole: it hangs
+  // straight from the hook (node i at L i / N below it) at the hook's
+  // velocity, where moving only the hook would whip the first link 36 m in
+  // one frame (the daemon saw a cable reset at 931 m/s and removed).
+  auto world = MakeWorld();
+  ObjectSpec c = Cable(0.0);
+  c.initial_position = {0, 0, 5};
+  ObjectHandle h = testing::AddOrFail(*world, c);
+  ASSERT_TRUE(h.valid());
+  const Eigen::Vector3d hook(30, 0, 20), v(1, 0, 0);
+  world->SetHook("hook", hook, v);
+  Eigen::Matrix3Xd nodes;
+  ASSERT_TRUE(world->CableNodes(h, &nodes));
+  for (int i = 0; i <= 20; ++i) {
+    EXPECT_NEAR((nodes.col(i) - (hook - Eigen::Vector3d(0, 0, i * kLength / 20))).norm(), 0.0, 1e-9);
+  }
+  core::UniformFlow still({0, 0, 0});
+  world->Step(still, kFrame);
+  ObjectPose pose;
+  ASSERT_TRUE(world->Pose(h, &pose));
+  // Moving with the hook at 1 m/s, falling freely for a frame at most.
+  EXPECT_LT((pose.velocity - v).norm(), 9.81 * kFrame + 1e-3);
+  std::vector<PhysicsEvent> events;
+  world->DrainEvents(&events);
+  EXPECT_TRUE(events.empty());
+}
+
 TEST(Cable, CrossFlowDragDeflectsTheCable) {
   // In a steady uniform horizontal wind U, a uniform chain of diameter D and
   // mass per length mu is straight at an angle theta from the vertical: the
