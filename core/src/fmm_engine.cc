@@ -80,23 +80,23 @@ void Engine::PrepareTargets(const Eigen::Ref<const Eigen::Matrix3Xd>& targets) {
     }
   }
   tgt_.Build(m_);
-  if (m_ > 0) {
-    for (int c = 0; c < 3; ++c) origin_[c] = tgt_.cells[0].c[c];
-  }
   // Sorted targets relative to the centre of their leaf, padded by one
   // SIMD width (the padding lanes are computed and discarded).
   const int padded = m_ + 16;
   tsorted_.resize(3 * m_);
   for (auto* v : {&tf_[0], &tf_[1], &tf_[2]}) v->assign(padded, 0.0f);
   for (auto* v : {&td_[0], &td_[1], &td_[2]}) v->assign(padded, 0.0);
+  // A leaf wider than the float window never runs the float kernel (the
+  // leaf phase), so its float copy is left 0 rather than overflowing.
   for (int leaf : tgt_.leaves) {
     const Cell& cell = tgt_.cells[leaf];
+    const bool narrow = cell.r <= kFloatWindowM;
     for (int q = cell.begin; q < cell.end; ++q) {
       const int j = tgt_.perm[q];
       for (int c = 0; c < 3; ++c) {
         const double x = tpts_[3 * j + c];
         tsorted_[3 * q + c] = x;
-        tf_[c][q] = static_cast<float>(x - cell.c[c]);
+        tf_[c][q] = narrow ? static_cast<float>(x - cell.c[c]) : 0.0f;
         td_[c][q] = x - cell.c[c];
       }
     }
@@ -196,7 +196,7 @@ void Engine::SetSegments(const SegmentSet& input, CoreModel model) {
   }
   src_.Build(n);
   seg_d_.Resize(n);
-  for (int q = 0; q < n; ++q) seg_d_.Set(q, s, valid_[src_.perm[q]], model, origin_);
+  for (int q = 0; q < n; ++q) seg_d_.Set(q, s, valid_[src_.perm[q]], model, kSiteOrigin);
   segments_ = &s;
   core_factor_ = CoreDistanceFactor(model, options_.relative_error);
   // A far segment's expansion drops its core factor, which is exact only
@@ -244,9 +244,9 @@ void Engine::SetParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& pos,
   for (int q = 0; q < n; ++q) {
     const int k = src_.perm[q];
     const int i = valid_[k];
-    par_d_.x[q] = pos(0, i) - origin_[0];
-    par_d_.y[q] = pos(1, i) - origin_[1];
-    par_d_.z[q] = pos(2, i) - origin_[2];
+    par_d_.x[q] = pos(0, i);
+    par_d_.y[q] = pos(1, i);
+    par_d_.z[q] = pos(2, i);
     par_d_.qx[q] = pstr_[3 * k];
     par_d_.qy[q] = pstr_[3 * k + 1];
     par_d_.qz[q] = pstr_[3 * k + 2];

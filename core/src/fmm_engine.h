@@ -26,6 +26,11 @@
 
 namespace rw::core::fmm {
 
+// The widest cell (radius, m) whose moments or local expansion are formed:
+// its powers r^n / n! (n <= kMaxOrder) and their products with the kernel's
+// derivatives stay far inside double range. Only outliers make such cells.
+inline constexpr double kMaxExpansionRadiusM = 1e15;
+
 // Compressed interaction lists: the sources of target cell t are
 // src[off[t] .. off[t + 1]).
 struct Lists {
@@ -150,7 +155,6 @@ class Engine {
   bool prepared_ = false;
   int m_ = 0;
   int n_ = 0;
-  double origin_[3] = {0.0, 0.0, 0.0};
   std::vector<double> tpts_;     // Targets in the original order, AoS (m).
   std::vector<double> tsorted_;  // Targets in tree order, AoS (m).
   std::vector<float> tf_[3];     // Targets in tree order relative to their leaf centre, padded.
@@ -158,7 +162,10 @@ class Engine {
   Tree tgt_, src_;
   std::vector<double> pstr_;     // Particle strengths / (4 pi), per tree item.
   std::vector<int> valid_;       // Tree item -> index of a finite source.
-  SegmentSoA<double> seg_d_;    // Sources in tree order relative to origin_.
+  // The sources in tree order in the site frame (kSiteOrigin): re-centring
+  // on a leaf then rounds once (x - c), and no far item moves the reference
+  // point of the others.
+  SegmentSoA<double> seg_d_;
   ParticleSoA<double> par_d_;
   std::vector<double> multipole_, local_;
   SegmentSet pieces_;               // Cut segments (piece_length_ > 0).

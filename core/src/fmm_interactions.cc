@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "fmm_engine.h"
@@ -19,7 +20,10 @@ void Engine::Traverse(int t, int s) {
   const Cell& b = src_.cells[s];
   const double dx = a.c[0] - b.c[0], dy = a.c[1] - b.c[1], dz = a.c[2] - b.c[2];
   const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+  // Cells wider than kMaxExpansionRadiusM never enter an expansion (their
+  // powers of r would overflow); their children do.
   if (a.r + b.r < mac_.theta * d && d - a.r - b.r >= core_factor_ * b.rc_max &&
+      std::max(a.r, b.r) <= kMaxExpansionRadiusM &&
       (!line_check_ || LinesClear(a, b))) {
     m2l_.Add(t, s);
     return;
@@ -41,7 +45,7 @@ void Engine::Traverse(int t, int s) {
 }
 
 bool Engine::LinesClear(const Cell& a, const Cell& b) const {
-  const double cx = a.c[0] - origin_[0], cy = a.c[1] - origin_[1], cz = a.c[2] - origin_[2];
+  const double cx = a.c[0], cy = a.c[1], cz = a.c[2];
   for (int q = b.begin; q < b.end; ++q) {
     const double r1x = cx - seg_d_.ax[q], r1y = cy - seg_d_.ay[q], r1z = cz - seg_d_.az[q];
     const double lx = seg_d_.lx[q], ly = seg_d_.ly[q], lz = seg_d_.lz[q];

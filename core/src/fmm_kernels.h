@@ -10,8 +10,9 @@
 // (|r1|+|r2|) / (|r1||r2| (|r1||r2| + r1.r2)) for points beside the segment
 // (r1.r2 < 0: |r1||r2| + r1.r2 = |r1 x r2|^2 / (|r1||r2| - r1.r2)) and
 // r1 x r2 = l x r1, so points inside a vortex core keep full relative
-// precision. Positions are stored relative to an origin near the data, which
-// keeps single precision at about 1e-7 of the configuration size.
+// precision. The float kernels run on positions re-centred on a block of
+// nearby targets (about 1e-7 of the block's size); blocks reaching beyond
+// kFloatWindowM (kDoubleWindowM in double) use the scaled scalar kernels.
 // Private to rw_core; thread safe (pure functions over caller-owned data).
 #ifndef RW_CORE_SRC_FMM_KERNELS_H_
 #define RW_CORE_SRC_FMM_KERNELS_H_
@@ -243,6 +244,92 @@ inline void ParticleKernel(const ParticleSoA<T>& s, int begin, int end,
     uy = S::Fma(S::Sub(S::Mul(qz, rx), S::Mul(qx, rz)), inv3, uy);
     uz = S::Fma(S::Sub(S::Mul(qx, ry), S::Mul(qy, rx)), inv3, uz);
   }
+}
+
+// The origin of the double SoA copies of the multipole engine and the direct
+// sums: the site frame itself, so that each re-centring rounds once and a
+// far item moves no one else's reference point.
+inline constexpr double kSiteOrigin[3] = {0.0, 0.0, 0.0};
+
+// Coordinates (m, relative to the re-centring point of a block) up to which
+// the SIMD kernels are used: float keeps ~1e-7 of the block size and its
+// |r|^4 terms stay below FLT_MAX; double's |r|^4 stays below DBL_MAX. Blocks
+// reaching farther (a target or source far from the others) run the scaled
+// kernels below.
+inline constexpr double kFloatWindowM = 1e6;
+inline constexpr double kDoubleWindowM = 1e60;
+
+// Adds to u (m/s) the velocity induced at x by the segment from a to a + l
+// (absolute coordinates, m) with strength g = gamma / (4 pi) (m^2/s) and
+// core constant core (as in SegmentSoA) of the model: the kernel of
+// SegmentKernel in double, with r1 = x - a and l rescaled by powers of two
+// so that no square overflows or underflows for any finite coordinates up
+// to 1e307 (the result underflows to 0 only where it is below DBL_MIN).
+// Slow (scalar); for the blocks outside the SIMD windows.
+template <CoreModel kModel>
+inline void ScaledSegmentVelocity(const double* x, double ax, double ay, double az, double lx,
+                                  double ly, double lz, double g, double core, double* u) {
+  const double r1[3] = {x[0] - ax, x[1] - ay, x[2] - az};
+  const double m = std::max({std::abs(r1[0]), std::abs(r1[1]), std::abs(r1[2])});
+  const double lm = std::max({std::abs(lx), std::abs(ly), std::abs(lz)});
+  if (!(m > 0.0) || !(lm > 0.0) || g == 0.0) return;  // at the start point or degenerate
+  const int e = std::ilogb(m), el = std::ilogb(lm);
+  // r1' = r1 / 2^e, |r1'| in [1, 2); l = |l| lu with |l| = ls 2^el.
+  const double p[3] = {std::ldexp(r1[0], -e), std::ldexp(r1[1], -e), std::ldexp(r1[2], -e)};
+  double lu[3] = {std::ldexp(lx, -el), std::ldexp(ly, -el), std::ldexp(lz, -el)};
+  const double ls = std::sqrt(lu[0] * lu[0] + lu[1] * lu[1] + lu[2] * lu[2]);
+  for (double& v : lu) v /= ls;
+  // l / 2^e, used only for r2' = r1' - l / 2^e (it may underflow: then r2' = r1').
+  const int shift = el - e;
+  const double lp[3] = {std::ldexp(lu[0] * ls, shift), std::ldexp(lu[1] * ls, shift),
+                        std::ldexp(lu[2] * ls, shift)};
+  const double q[3] = {p[0] - lp[0], p[1] - lp[1], p[2] - lp[2]};
+  const double cu[3] = {lu[1] * p[2] - lu[2] * p[1], lu[2] * p[0] - lu[0] * p[2],
+                        lu[0] * p[1] - lu[1] * p[0]};  // (l x r1) / (|l| 2^e)
+  const double h2s = cu[0] * cu[0] + cu[1] * cu[1] + cu[2] * cu[2];  // (h / 2^e)^2
+  const double n1s = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  if (!(h2s > kRelH2<double> * n1s)) return;  // on the line (as SegmentKernel)
+  const double h2 = std::ldexp(h2s, 2 * e);    // h^2 (m^2): may be inf or 0
+  if (!(h2 > kMinH2<double>)) return;
+  double f = 1.0;
+  if constexpr (kModel == CoreModel::kVatistas2) {
+    f = core > 0.0 ? 1.0 / std::sqrt(1.0 + (core / h2) / h2) : 1.0;
+  } else if constexpr (kModel == CoreModel::kScully) {
+    f = 1.0 / (1.0 + core / h2);
+  } else if constexpr (kModel == CoreModel::kLambOseen) {
+    f = 1.0 - std::exp(-core * h2);
+  }
+  const double n1 = std::sqrt(n1s);
+  const double n2 = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  const double dot = p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+  const double n12 = n1 * n2;
+  double k;
+  if (dot >= 0.0) {
+    // u = g (l x r1) (n1 + n2) / (n1 n2 (n1 n2 + r1.r2)) F, scaled back.
+    k = std::ldexp(g * f * (n1 + n2) / (n12 * (n12 + dot)) * ls, el - 2 * e);
+  } else {
+    // n1 n2 + r1.r2 = |r1 x r2|^2 / (n1 n2 - r1.r2), |r1 x r2| = |l| h.
+    k = std::ldexp(g * f * (n1 + n2) * (n12 - dot) / (n12 * h2s * ls), -el);
+  }
+  if (!std::isfinite(k)) return;
+  for (int c = 0; c < 3; ++c) u[c] += k * cu[c];
+}
+
+// Adds to u (m/s) the singular particle velocity q x r / |r|^3 (q = alpha /
+// 4 pi, m^3/s; r = x - y, m) with r rescaled by a power of two (no overflow
+// or underflow of |r|^2 for any finite coordinates).
+inline void ScaledParticleVelocity(const double* x, double yx, double yy, double yz, double qx,
+                                   double qy, double qz, double* u) {
+  const double r[3] = {x[0] - yx, x[1] - yy, x[2] - yz};
+  const double m = std::max({std::abs(r[0]), std::abs(r[1]), std::abs(r[2])});
+  if (!(m > 0.0)) return;
+  const int e = std::ilogb(m);
+  const double p[3] = {std::ldexp(r[0], -e), std::ldexp(r[1], -e), std::ldexp(r[2], -e)};
+  const double n2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const double k = std::ldexp(1.0 / (n2 * std::sqrt(n2)), -2 * e);
+  u[0] += k * (qy * p[2] - qz * p[1]);
+  u[1] += k * (qz * p[0] - qx * p[2]);
+  u[2] += k * (qx * p[1] - qy * p[0]);
 }
 
 // Adds to out (AoS xyz, m/s) the velocity induced at targets [begin, end) of

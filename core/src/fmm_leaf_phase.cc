@@ -62,14 +62,43 @@ void Engine::Leaf(int id, double* out) {
   }
   const int lb = p2p_.off[id], le = p2p_.off[id + 1];
   if (lb == le) return;
-  // Gather the near sources, re-centred on this leaf, into one SoA.
-  NearScratch& scratch = Near();
-  const double shift[3] = {origin_[0] - a.c[0], origin_[1] - a.c[1], origin_[2] - a.c[2]};
+  // How far from the leaf centre the near field reaches (m): beyond the
+  // SIMD window of T (a far target or source, whose re-centred coordinates
+  // would lose their precision or overflow) the leaf runs the scaled kernel
+  // on site-frame coordinates instead.
+  double reach = a.r;
   int count = 0;
   for (int q = lb; q < le; ++q) {
     const Cell& sc = src_.cells[p2p_.src[q]];
     count += sc.end - sc.begin;
+    const double dx = sc.c[0] - a.c[0], dy = sc.c[1] - a.c[1], dz = sc.c[2] - a.c[2];
+    reach = std::max(reach, std::sqrt(dx * dx + dy * dy + dz * dz) + sc.r);
   }
+  constexpr double kWindow = std::is_same_v<T, float> ? kFloatWindowM : kDoubleWindowM;
+  if (!(reach <= kWindow)) {
+    for (int b = a.begin; b < a.end; ++b) {
+      const int j = tgt_.perm[b];
+      const double* x = &tpts_[3 * j];
+      for (int q = lb; q < le; ++q) {
+        const Cell& sc = src_.cells[p2p_.src[q]];
+        for (int i = sc.begin; i < sc.end; ++i) {
+          if constexpr (kSegments) {
+            const SegmentSoA<double>& s = seg_d_;
+            ScaledSegmentVelocity<kModel>(x, s.ax[i], s.ay[i], s.az[i], s.lx[i], s.ly[i], s.lz[i],
+                                          s.g[i], s.core[i], &out[3 * j]);
+          } else {
+            const ParticleSoA<double>& s = par_d_;
+            ScaledParticleVelocity(x, s.x[i], s.y[i], s.z[i], s.qx[i], s.qy[i], s.qz[i],
+                                   &out[3 * j]);
+          }
+        }
+      }
+    }
+    return;
+  }
+  // Gather the near sources, re-centred on this leaf, into one SoA.
+  NearScratch& scratch = Near();
+  const double shift[3] = {-a.c[0], -a.c[1], -a.c[2]};
   const std::vector<T>* tp;
   if constexpr (std::is_same_v<T, float>) {
     tp = tf_;

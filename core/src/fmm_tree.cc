@@ -15,6 +15,50 @@ void Tree::Build(int n) {
   if (n > 0) BuildRange(0, n);
 }
 
+namespace {
+
+// Bins of the gap search along a cell's longest axis, and the empty run (in
+// bins) that makes a gap: at least 7/8 of the cell's extent, i.e. an item
+// (or group) at least 7 times farther from the rest than the rest is wide.
+// Smaller gaps keep the median split: the accuracy model (fmm_accuracy.cc)
+// was fitted on median trees, and with half the extent as the rule the
+// layered targets of the tests split differently and 1-item leaves reached
+// 1.2e-4 at a 1e-4 request.
+constexpr int kGapBins = 32;
+constexpr int kGapRun = 28;
+
+// Returns the bin (0 .. kGapBins - 1) of key k in [lo, lo + 2 half_width],
+// computed on halves so that no difference overflows.
+inline int GapBin(double k, double lo, double scale) {
+  const double x = (0.5 * k - 0.5 * lo) * scale;
+  return x >= kGapBins - 1 ? kGapBins - 1 : static_cast<int>(x);
+}
+
+}  // namespace
+
+int Tree::GapSplit(int b, int e, int axis, double lo, double hi) {
+  const double half_width = 0.5 * hi - 0.5 * lo;
+  if (!(half_width > 0.0)) return -1;
+  const double scale = kGapBins / half_width;
+  unsigned occupied = 0;
+  for (int q = b; q < e; ++q) occupied |= 1u << GapBin(key[3 * perm[q] + axis], lo, scale);
+  // Bins 0 and kGapBins - 1 hold lo and hi: any empty run lies between.
+  int best = 0, best_start = -1;
+  for (int i = 1, run = 0; i < kGapBins; ++i) {
+    run = (occupied >> i) & 1u ? 0 : run + 1;
+    if (run > best) {
+      best = run;
+      best_start = i - run + 1;
+    }
+  }
+  if (best < kGapRun) return -1;
+  const double* k = key.data();
+  auto left = [k, axis, lo, scale, best_start](int i) {
+    return GapBin(k[3 * i + axis], lo, scale) < best_start;
+  };
+  return static_cast<int>(std::partition(perm.begin() + b, perm.begin() + e, left) - perm.begin());
+}
+
 int Tree::BuildRange(int b, int e) {
   const int id = static_cast<int>(cells.size());
   cells.emplace_back();
@@ -22,7 +66,29 @@ int Tree::BuildRange(int b, int e) {
   cell.begin = b;
   cell.end = e;
   cell.child[0] = cell.child[1] = -1;
-  if (e - b <= leaf_size) {
+  // The keys' bounds and longest axis.
+  double klo[3], khi[3];
+  for (int c = 0; c < 3; ++c) {
+    klo[c] = std::numeric_limits<double>::infinity();
+    khi[c] = -std::numeric_limits<double>::infinity();
+  }
+  for (int q = b; q < e; ++q) {
+    const double* k = &key[3 * perm[q]];
+    for (int c = 0; c < 3; ++c) {
+      klo[c] = std::min(klo[c], k[c]);
+      khi[c] = std::max(khi[c], k[c]);
+    }
+  }
+  int axis = 0;
+  for (int c = 1; c < 3; ++c) {
+    if (0.5 * khi[c] - 0.5 * klo[c] > 0.5 * khi[axis] - 0.5 * klo[axis]) axis = c;
+  }
+  // A gap of at least half the extent splits the cell there, whatever its
+  // size: a far item (an outlier) gets cells of its own instead of
+  // stretching a leaf, and with it every expansion centre and re-centred
+  // coordinate, across the void.
+  int mid = e - b >= 2 ? GapSplit(b, e, axis, klo[axis], khi[axis]) : -1;
+  if (mid < 0 && e - b <= leaf_size) {
     // Leaf: exact bounding box of the extents, sphere about its centre.
     double lo[3], hi[3];
     for (int c = 0; c < 3; ++c) {
@@ -38,7 +104,7 @@ int Tree::BuildRange(int b, int e) {
       }
       if (!rc.empty()) rc_max = std::max(rc_max, rc[i]);
     }
-    for (int c = 0; c < 3; ++c) cell.c[c] = 0.5 * (lo[c] + hi[c]);
+    for (int c = 0; c < 3; ++c) cell.c[c] = 0.5 * lo[c] + 0.5 * hi[c];
     double r2 = 0.0;
     for (int q = b; q < e; ++q) {
       const int i = perm[q];
@@ -58,39 +124,24 @@ int Tree::BuildRange(int b, int e) {
     leaves.push_back(id);
     return id;
   }
-  // Internal cell: split the keys at the median of their longest extent;
-  // the geometry then follows from the children (one pass per level over
-  // the keys only).
-  double klo[3], khi[3];
-  for (int c = 0; c < 3; ++c) {
-    klo[c] = std::numeric_limits<double>::infinity();
-    khi[c] = -std::numeric_limits<double>::infinity();
-  }
-  for (int q = b; q < e; ++q) {
-    const double* k = &key[3 * perm[q]];
-    for (int c = 0; c < 3; ++c) {
-      klo[c] = std::min(klo[c], k[c]);
-      khi[c] = std::max(khi[c], k[c]);
+  // Internal cell: split at the gap, else at the median of the keys'
+  // longest extent, or with split_align the multiple of split_align nearest
+  // to it (target trees: leaves then fill whole SIMD blocks of the near
+  // field); the geometry then follows from the children.
+  if (mid < 0) {
+    int half = (e - b) / 2;
+    if (split_align > 1 && e - b >= 2 * split_align) {
+      half = std::clamp((half + split_align / 2) / split_align * split_align, split_align,
+                        e - b - split_align);
     }
+    mid = b + half;
+    const double* k = key.data();
+    std::nth_element(perm.begin() + b, perm.begin() + mid, perm.begin() + e,
+                     [k, axis](int x, int y) {
+                       const double kx = k[3 * x + axis], ky = k[3 * y + axis];
+                       return kx < ky || (kx == ky && x < y);
+                     });
   }
-  int axis = 0;
-  for (int c = 1; c < 3; ++c) {
-    if (khi[c] - klo[c] > khi[axis] - klo[axis]) axis = c;
-  }
-  // The median, or with split_align the multiple of split_align nearest to
-  // it (target trees: leaves then fill whole SIMD blocks of the near field).
-  int half = (e - b) / 2;
-  if (split_align > 1 && e - b >= 2 * split_align) {
-    half = std::clamp((half + split_align / 2) / split_align * split_align, split_align,
-                      e - b - split_align);
-  }
-  const int mid = b + half;
-  const double* k = key.data();
-  std::nth_element(perm.begin() + b, perm.begin() + mid, perm.begin() + e,
-                   [k, axis](int x, int y) {
-                     const double kx = k[3 * x + axis], ky = k[3 * y + axis];
-                     return kx < ky || (kx == ky && x < y);
-                   });
   cell.child[0] = BuildRange(b, mid);
   cell.child[1] = BuildRange(mid, e);
   const Cell& c0 = cells[cell.child[0]];
@@ -98,7 +149,7 @@ int Tree::BuildRange(int b, int e) {
   for (int c = 0; c < 3; ++c) {
     cell.lo[c] = std::min(c0.lo[c], c1.lo[c]);
     cell.hi[c] = std::max(c0.hi[c], c1.hi[c]);
-    cell.c[c] = 0.5 * (cell.lo[c] + cell.hi[c]);
+    cell.c[c] = 0.5 * cell.lo[c] + 0.5 * cell.hi[c];
   }
   // A sphere holding both children's spheres holds every item.
   double r = 0.0;

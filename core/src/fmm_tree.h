@@ -1,8 +1,12 @@
 // The kd-tree of the multipole method, over the sources (segments,
 // particles) or the targets: each item has a key point, which the splits
-// sort, and an extent (two points), which bounds the cells. Splits at the
-// median (or a multiple of split_align near it) of the keys' longest extent,
-// ties broken by item index, so the tree depends only on the inputs.
+// sort, and an extent (two points), which bounds the cells. A cell whose
+// keys leave an empty gap of at least 7/8 of their longest extent is split at
+// that gap (whatever its item count: an outlier gets its own cells and does
+// not stretch its neighbours' leaf); otherwise a cell of more than
+// leaf_size items splits at the median (or a multiple of split_align near
+// it) of that extent, ties broken by item index. The tree depends only on
+// the inputs.
 // Private to rw_core; not thread safe (Build writes the tree).
 #ifndef RW_CORE_SRC_FMM_TREE_H_
 #define RW_CORE_SRC_FMM_TREE_H_
@@ -38,6 +42,11 @@ struct Tree {
   // Appends the cell of the sorted items [b, e) and its subtree (pre-order);
   // returns its id.
   int BuildRange(int b, int e);
+  // Partitions the sorted items [b, e) at the widest empty gap of their keys
+  // along axis (keys in [lo, hi]) if it spans at least 7/8 of hi - lo
+  // (found on 32 bins); returns the first item of the upper side, or -1 if
+  // there is no such gap.
+  int GapSplit(int b, int e, int axis, double lo, double hi);
 };
 
 }  // namespace rw::core::fmm
