@@ -71,6 +71,7 @@ struct Job {
   double* out;
   int m;
   bool single;
+  double float_window_m;  // Reach (m) up to which single runs the float kernel.
 };
 
 // Adds the velocity at targets [begin, end) of job: the float kernel
@@ -87,7 +88,7 @@ void Chunk(const Job<Soa>& job, FloatSoa* local, int begin, int end, FloatRange 
   if (job.single) {
     double centre[3];
     box.Centre(centre);
-    if (std::max(box.Reach(centre), job.source_box.Reach(centre)) <= kFloatWindowM) {
+    if (std::max(box.Reach(centre), job.source_box.Reach(centre)) <= job.float_window_m) {
       const double shift[3] = {-centre[0], -centre[1], -centre[2]};
       local->Resize(job.sources->size);
       CopyShifted(*job.sources, 0, job.sources->size, shift, local, 0);
@@ -189,7 +190,8 @@ struct ParticleDispatch {
 }  // namespace
 
 void DirectSegments(const SegmentSet& sources, CoreModel model, const double* targets, int m,
-                    double* out, bool single, const ParallelFor& parallel_for) {
+                    double* out, bool single, const ParallelFor& parallel_for,
+                    double float_window_m) {
   const int n = sources.size();
   if (m == 0 || n == 0) return;
   SegmentSoA<double>& soa = Scratch().seg;
@@ -198,7 +200,7 @@ void DirectSegments(const SegmentSet& sources, CoreModel model, const double* ta
   Box box;
   box.Add(sources.a.data(), 0, n);
   box.Add(sources.b.data(), 0, n);
-  const Job<SegmentSoA<double>> job{&soa, box, model, targets, out, m, single};
+  const Job<SegmentSoA<double>> job{&soa, box, model, targets, out, m, single, float_window_m};
   RunChunks(job, parallel_for, SegmentDispatch());
 }
 
@@ -215,7 +217,8 @@ void AddSegmentsDirect(const SegmentSet& sources, CoreModel model,
 
 void DirectParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
                      const Eigen::Ref<const Eigen::Matrix3Xd>& strengths, const double* targets,
-                     int m, double* out, bool single, const ParallelFor& parallel_for) {
+                     int m, double* out, bool single, const ParallelFor& parallel_for,
+                     double float_window_m) {
   const int n = static_cast<int>(positions.cols());
   if (m == 0 || n == 0) return;
   ParticleSoA<double>& soa = Scratch().par;
@@ -239,7 +242,8 @@ void DirectParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
     soa.qy[i] = strengths(1, i) * kInv4Pi;
     soa.qz[i] = strengths(2, i) * kInv4Pi;
   }
-  const Job<ParticleSoA<double>> job{&soa, box, CoreModel::kSingular, targets, out, m, single};
+  const Job<ParticleSoA<double>> job{&soa, box,    CoreModel::kSingular, targets, out,
+                                     m,    single, float_window_m};
   RunChunks(job, parallel_for, ParticleDispatch());
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "fmm_kernels.h"
 #include "rw/core/parallel.h"
 #include "rw/core/segments.h"
 #include "rw/core/vortex_core.h"
@@ -21,9 +22,12 @@ namespace rw::core::fmm {
 inline constexpr int kDirectChunk = 256;
 
 // Adds to out[3 j + c] (m/s) the velocity induced at targets[3 j + c] (m),
-// j in [0, m), by all segments of sources; single selects the float kernel.
+// j in [0, m), by all segments of sources; single selects the float kernel
+// for the chunks whose targets and sources fit float_window_m (m) about the
+// chunk's centre (the others run in double, see fmm_kernels.h).
 void DirectSegments(const SegmentSet& sources, CoreModel model, const double* targets, int m,
-                    double* out, bool single, const ParallelFor& parallel_for);
+                    double* out, bool single, const ParallelFor& parallel_for,
+                    double float_window_m = kFloatWindowMaxM);
 
 // Adds to velocities.col(j) (m/s) the velocity induced at targets.col(j) (m)
 // by all segments of sources (DirectSegments on Eigen columns).
@@ -37,7 +41,8 @@ void AddSegmentsDirect(const SegmentSet& sources, CoreModel model,
 // (positions, m; strengths alpha, m^3/s) at the m AoS targets.
 void DirectParticles(const Eigen::Ref<const Eigen::Matrix3Xd>& positions,
                      const Eigen::Ref<const Eigen::Matrix3Xd>& strengths, const double* targets,
-                     int m, double* out, bool single, const ParallelFor& parallel_for);
+                     int m, double* out, bool single, const ParallelFor& parallel_for,
+                     double float_window_m = kFloatWindowMaxM);
 
 }  // namespace rw::core::fmm
 

@@ -43,6 +43,7 @@ Engine::Engine(const MultipoleOptions& options, Kind kind)
                                          options.target_leaf_size)),
       exp_(mac_.order) {
   single_ = options.relative_error >= 1e-5;
+  float_window_ = FloatWindowM(options.relative_error);
   small_leaves_ = std::sqrt(static_cast<double>(options.source_leaf_size) *
                             options.target_leaf_size) < kSmallLeaf;
   stats_.order = exp_.order();
@@ -90,7 +91,7 @@ void Engine::PrepareTargets(const Eigen::Ref<const Eigen::Matrix3Xd>& targets) {
   // leaf phase), so its float copy is left 0 rather than overflowing.
   for (int leaf : tgt_.leaves) {
     const Cell& cell = tgt_.cells[leaf];
-    const bool narrow = cell.r <= kFloatWindowM;
+    const bool narrow = cell.r <= float_window_;
     for (int q = cell.begin; q < cell.end; ++q) {
       const int j = tgt_.perm[q];
       for (int c = 0; c < 3; ++c) {

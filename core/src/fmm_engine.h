@@ -63,6 +63,8 @@ class Engine {
   const MultipoleOptions& options() const { return options_; }
   const MultipoleStats& stats() const { return stats_; }
   bool single() const { return single_; }
+  // Reach (m) up to which the float near field and direct sums are used.
+  double float_window() const { return float_window_; }
   bool prepared() const { return prepared_; }
   int target_count() const { return m_; }
   // Returns the prepared targets in their original order, AoS (m).
@@ -136,6 +138,11 @@ class Engine {
   // Runs LeafRange with the kernel of the source kind and core model.
   template <class T>
   void LeafDispatch(int chunk, double* out);
+  // Marks in wide_ the target leaves whose near field reaches (leaf centre
+  // to the farthest point of a near source cell, or of the leaf) beyond the
+  // window of the near-field precision: float_window_ in float,
+  // kDoubleWindowM in double (fmm_kernels.h). Counts them in the stats.
+  void MarkWideLeaves();
   // Runs every target leaf, in fixed chunks through the ParallelFor.
   void LeafPhase(double* out);
 
@@ -144,6 +151,7 @@ class Engine {
   Mac mac_;  // Opening criterion and order in use.
   Expansion exp_;
   bool single_ = true;
+  double float_window_ = kFloatWindowMaxM;
   MultipoleStats stats_;
   std::vector<double> gauss_t_, gauss_w_;
   CoreModel model_ = CoreModel::kVatistas2;
@@ -174,6 +182,7 @@ class Engine {
   std::vector<char> need_;          // Source cell whose moments some M2L reads.
   std::vector<int> needed_leaves_;  // The source leaves among them.
   std::vector<char> has_local_;     // Target cell with a nonzero local expansion.
+  std::vector<char> wide_;          // Target leaf whose near field runs the scaled kernel.
   std::vector<int> src_parent_;     // Source cell -> its parent (-1: root).
   std::vector<int> src_depth_;      // Source cell -> depth (root 0).
   std::vector<int> src_by_level_;   // Source cells below the root, deepest first.

@@ -55,7 +55,8 @@ void MultipoleEvaluator::Evaluate(const SegmentSet& sources, CoreModel model,
   if (e.UseDirect(sources.size(), static_cast<double>(targets.cols()))) {
     velocities.setZero();
     fmm::DirectSegments(sources, model, targets.data(), static_cast<int>(targets.cols()),
-                        velocities.data(), e.single(), e.options().parallel_for);
+                        velocities.data(), e.single(), e.options().parallel_for,
+                        e.float_window());
     e.MarkDirect();
     return;
   }
@@ -78,7 +79,8 @@ void MultipoleEvaluator::EvaluatePrepared(const SegmentSet& sources, CoreModel m
   if (e.UseDirect(4.0 * sources.size(), static_cast<double>(e.target_count()))) {
     velocities.setZero();
     fmm::DirectSegments(sources, model, e.target_points(), e.target_count(), velocities.data(),
-                        e.single(), e.options().parallel_for);
+                        e.single(), e.options().parallel_for,
+                        e.float_window());
     e.MarkDirect();
     return;
   }

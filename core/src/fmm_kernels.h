@@ -12,7 +12,8 @@
 // r1 x r2 = l x r1, so points inside a vortex core keep full relative
 // precision. The float kernels run on positions re-centred on a block of
 // nearby targets (about 1e-7 of the block's size); blocks reaching beyond
-// kFloatWindowM (kDoubleWindowM in double) use the scaled scalar kernels.
+// the float window (FloatWindowM) run in double, beyond kDoubleWindowM in
+// the scaled scalar kernels.
 // Private to rw_core; thread safe (pure functions over caller-owned data).
 #ifndef RW_CORE_SRC_FMM_KERNELS_H_
 #define RW_CORE_SRC_FMM_KERNELS_H_
@@ -252,12 +253,19 @@ inline void ParticleKernel(const ParticleSoA<T>& s, int begin, int end,
 inline constexpr double kSiteOrigin[3] = {0.0, 0.0, 0.0};
 
 // Coordinates (m, relative to the re-centring point of a block) up to which
-// the SIMD kernels are used: float keeps ~1e-7 of the block size and its
-// |r|^4 terms stay below FLT_MAX; double's |r|^4 stays below DBL_MAX. Blocks
-// reaching farther (a target or source far from the others) run the scaled
-// kernels below.
-inline constexpr double kFloatWindowM = 1e6;
+// the SIMD kernels are used. Float rounds a re-centred position by
+// ~6e-8 X at reach X, which changes a pair's velocity by ~6e-8 X / h at
+// distance h from the segment: FloatWindowM(eps) keeps that below eps for
+// h >= 0.3 m (the compact cases reach 20 .. 60 m, inside it from 1e-5 up),
+// and at most kFloatWindowMaxM, where |r|^4 is still far below FLT_MAX.
+// Double's |r|^4 stays below DBL_MAX up to kDoubleWindowM. Blocks reaching
+// farther (a target or source far from the others) run in double, or in the
+// scaled kernels below.
+inline constexpr double kFloatWindowMaxM = 1e6;
 inline constexpr double kDoubleWindowM = 1e60;
+inline double FloatWindowM(double relative_error) {
+  return std::min(kFloatWindowMaxM, 5e6 * relative_error);
+}
 
 // Adds to u (m/s) the velocity induced at x by the segment from a to a + l
 // (absolute coordinates, m) with strength g = gamma / (4 pi) (m^2/s) and

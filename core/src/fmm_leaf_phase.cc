@@ -62,20 +62,14 @@ void Engine::Leaf(int id, double* out) {
   }
   const int lb = p2p_.off[id], le = p2p_.off[id + 1];
   if (lb == le) return;
-  // How far from the leaf centre the near field reaches (m): beyond the
-  // SIMD window of T (a far target or source, whose re-centred coordinates
-  // would lose their precision or overflow) the leaf runs the scaled kernel
-  // on site-frame coordinates instead.
-  double reach = a.r;
   int count = 0;
   for (int q = lb; q < le; ++q) {
     const Cell& sc = src_.cells[p2p_.src[q]];
     count += sc.end - sc.begin;
-    const double dx = sc.c[0] - a.c[0], dy = sc.c[1] - a.c[1], dz = sc.c[2] - a.c[2];
-    reach = std::max(reach, std::sqrt(dx * dx + dy * dy + dz * dz) + sc.r);
   }
-  constexpr double kWindow = std::is_same_v<T, float> ? kFloatWindowM : kDoubleWindowM;
-  if (!(reach <= kWindow)) {
+  // A near field reaching beyond the SIMD window (MarkWideLeaves) runs the
+  // scaled kernel on site-frame coordinates.
+  if (wide_[id]) {
     for (int b = a.begin; b < a.end; ++b) {
       const int j = tgt_.perm[b];
       const double* x = &tpts_[3 * j];
@@ -165,7 +159,27 @@ void Engine::LeafDispatch(int chunk, double* out) {
   }
 }
 
+void Engine::MarkWideLeaves() {
+  const double window = single_ ? float_window_ : kDoubleWindowM;
+  wide_.assign(tgt_.cells.size(), 0);
+  stats_.wide_leaves = 0;
+  for (int id : tgt_.leaves) {
+    const Cell& a = tgt_.cells[id];
+    double reach = a.r;
+    for (int q = p2p_.off[id]; q < p2p_.off[id + 1]; ++q) {
+      const Cell& sc = src_.cells[p2p_.src[q]];
+      const double dx = sc.c[0] - a.c[0], dy = sc.c[1] - a.c[1], dz = sc.c[2] - a.c[2];
+      reach = std::max(reach, std::sqrt(dx * dx + dy * dy + dz * dz) + sc.r);
+    }
+    if (p2p_.off[id + 1] > p2p_.off[id] && !(reach <= window)) {
+      wide_[id] = 1;
+      ++stats_.wide_leaves;
+    }
+  }
+}
+
 void Engine::LeafPhase(double* out) {
+  MarkWideLeaves();
   const int leaves = static_cast<int>(tgt_.leaves.size());
   const int chunks = (leaves + kLeafChunk - 1) / kLeafChunk;
   struct Ctx {

@@ -31,7 +31,8 @@ void ParticleMultipoleEvaluator::Evaluate(const Eigen::Ref<const Eigen::Matrix3X
   if (e.UseDirect(static_cast<double>(positions.cols()), static_cast<double>(targets.cols()))) {
     velocities.setZero();
     fmm::DirectParticles(positions, strengths, targets.data(), static_cast<int>(targets.cols()),
-                         velocities.data(), e.single(), e.options().parallel_for);
+                         velocities.data(), e.single(), e.options().parallel_for,
+                        e.float_window());
     e.MarkDirect();
     return;
   }

@@ -154,6 +154,8 @@ void ExpectErrorWithin(const SegmentSet& s, CoreModel model, const Eigen::Matrix
     Eigen::Matrix3Xd v(3, t.cols());
     ev.Evaluate(s, model, t, v);
     EXPECT_FALSE(ev.stats().used_direct);
+    // Compact configurations keep every near field on the SIMD kernels.
+    EXPECT_EQ(ev.stats().wide_leaves, 0);
     if (eps >= far_from) {
       EXPECT_GT(ev.stats().m2l, 0) << "far field never used: the test would not test it";
     }

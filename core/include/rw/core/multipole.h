@@ -107,6 +107,9 @@ struct MultipoleStats {
   int tree_sources = 0;             // Sources in the tree after any cut (0 if direct).
   double piece_length_m = 0.0;      // Longest uncut segment (m) if some were cut, else 0.
   int nonfinite_targets = 0;        // Targets with NaN/inf coordinates (velocity NaN there).
+  // Target leaves whose near field reaches beyond the window of its SIMD
+  // kernel (far targets or sources; run by the scaled scalar kernel).
+  int wide_leaves = 0;
 };
 
 // The multipole evaluator for straight vortex segments with a viscous core.
