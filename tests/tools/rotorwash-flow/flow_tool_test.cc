@@ -317,6 +317,38 @@ TEST(FlowToolRunTest, ShortHoverInGroundEffect) {
   EXPECT_LT(rows[3][6], 0.02);
 }
 
+// Issue 11: one far point must not change the others. The point (12, 0,
+// 0.5) alone and with one more point 1e9, 1e12 or 1e20 m away (multipole,
+// the site's 1e-4): before the fix its mean speed went from 4.57 to 1.6 m/s
+// (1e9) or the run aborted on non-finite velocities (1e12). Each run is
+// within 1e-4 relative L2 of the direct sum per frame, so the means agree to
+// 2e-4 of the speed; the far point's speed (~1e3 / r^2) is below 1e-6 m/s.
+TEST(FlowToolRunTest, FarPointDoesNotChangeTheOthers) {
+  auto run = [](const std::string& name, const std::string& rows_text) {
+    const std::string points = Tmp().File(name + ".csv", "x,y,z\n" + rows_text);
+    const std::string out = Tmp().Path(name + "_out.csv");
+    std::vector<std::string> args = BaseArgs(points, out);
+    args.insert(args.end(), {"--duration", "1", "--average", "1", "--evaluator", "multipole"});
+    const ToolRun r = RunTool(args);
+    EXPECT_EQ(r.code, kFlowExitOk) << r.err;
+    std::string header;
+    return ReadOutput(out, &header);
+  };
+  const std::vector<std::vector<double>> alone = run("alone", "12,0,0.5\n");
+  ASSERT_EQ(alone.size(), 1u);
+  const double speed = alone[0][6];
+  EXPECT_GT(speed, 1.0);  // the outwash at 1.5 R: a few m/s
+  for (const char* far : {"1e9", "1e12", "1e20"}) {
+    const std::vector<std::vector<double>> both =
+        run(std::string("far_") + far, std::string("12,0,0.5\n") + far + ",0,0.5\n");
+    ASSERT_EQ(both.size(), 2u) << far;
+    for (int c = 3; c < 7; ++c) {
+      EXPECT_NEAR(both[0][c], alone[0][c], 2e-4 * speed) << far << " column " << c;
+    }
+    EXPECT_LT(both[1][7], 1e-6) << far;
+  }
+}
+
 TEST(FlowToolRunTest, FarUpwindPointSeesTheWind) {
   const std::string points = Tmp().File("wind.csv", "x,y,z\n-200,0,5\n4,0,3.5\n");
   const std::string out = Tmp().Path("wind_out.csv");
