@@ -1,6 +1,7 @@
 #include "fmm_tree.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,8 @@ void Tree::Build(int n) {
 namespace {
 
 // Bins of the gap search along a cell's longest axis, and the empty run (in
-// bins) that makes a gap: at least 7/8 of the cell's extent, i.e. an item
+// bins) that makes a gap: at least 7/8 of the cell's extent (or half of it
+// when 7/8 of the bins are empty), i.e. an item
 // (or group) at least 7 times farther from the rest than the rest is wide.
 // Smaller gaps keep the median split: the accuracy model (fmm_accuracy.cc)
 // was fitted on median trees, and with half the extent as the rule the
@@ -51,7 +53,11 @@ int Tree::GapSplit(int b, int e, int axis, double lo, double hi) {
       best_start = i - run + 1;
     }
   }
-  if (best < kGapRun) return -1;
+  // Several far items on both sides cut the void into shorter runs: items
+  // in at most 4 bins (7/8 of the extent empty) split at the widest run too.
+  if (best < kGapRun && !(std::popcount(occupied) <= kGapBins - kGapRun && 2 * best >= kGapBins)) {
+    return -1;
+  }
   const double* k = key.data();
   auto left = [k, axis, lo, scale, best_start](int i) {
     return GapBin(k[3 * i + axis], lo, scale) < best_start;

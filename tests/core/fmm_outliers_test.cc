@@ -93,7 +93,8 @@ Eigen::Vector3d ReferenceVelocity(const SegmentSet& s, const Eigen::Vector3d& x)
 // The evaluation paths under test.
 enum class Path { kTree, kPrepared, kDirect };
 
-Eigen::Matrix3Xd Evaluate(const SegmentSet& s, const Eigen::Matrix3Xd& t, double eps, Path path) {
+Eigen::Matrix3Xd Evaluate(const SegmentSet& s, const Eigen::Matrix3Xd& t, double eps, Path path,
+                          int* wide_leaves = nullptr) {
   MultipoleOptions o;
   o.relative_error = eps;
   o.auto_direct = path == Path::kDirect;
@@ -107,6 +108,7 @@ Eigen::Matrix3Xd Evaluate(const SegmentSet& s, const Eigen::Matrix3Xd& t, double
     ev.Evaluate(s, CoreModel::kVatistas2, t, v);
   }
   EXPECT_EQ(ev.stats().used_direct, path == Path::kDirect);
+  if (wide_leaves != nullptr) *wide_leaves = ev.stats().wide_leaves;
   return v;
 }
 
@@ -122,7 +124,8 @@ const char* Name(Path p) {
 void ExpectOutliersContained(const SegmentSet& s, const Eigen::Matrix3Xd& all, int m,
                              double eps, Path path, const Eigen::Matrix3Xd& ref,
                              const Eigen::Matrix3Xd& alone, const char* what) {
-  const Eigen::Matrix3Xd v = Evaluate(s, all, eps, path);
+  int wide = 0;
+  const Eigen::Matrix3Xd v = Evaluate(s, all, eps, path, &wide);
   const double err = RelativeL2(v.leftCols(m), ref);
   const double change = RelativeL2(v.leftCols(m), alone);
   EXPECT_LE(err, eps) << what << " " << Name(path) << " eps " << eps;
@@ -137,8 +140,8 @@ void ExpectOutliersContained(const SegmentSet& s, const Eigen::Matrix3Xd& all, i
         << v.col(j).transpose() << " vs " << r.transpose();
     if (r.norm() > 1e-290) worst = std::max(worst, d / r.norm());
   }
-  std::printf("  %-22s %-8s eps %.0e: compact err %.2e, change %.2e, outliers worst %.2e\n",
-              what, Name(path), eps, err, change, worst);
+  std::printf("  %-14s %-8s eps %.0e: compact err %.2e, change %.2e, outliers worst %.2e, "
+              "wide leaves %d\n", what, Name(path), eps, err, change, worst, wide);
 }
 
 // The test: each outlier distance alone, then all of them at once on
