@@ -147,6 +147,31 @@ constexpr T kRelH2 = std::is_same_v<T, float> ? T(1e-12) : T(1e-28);
 template <class T>
 constexpr T kTinyN2 = std::is_same_v<T, float> ? T(1e-30) : T(1e-300);
 
+// Returns 1 - exp(-x) per lane for x >= 0 (the Lamb-Oseen core factor) in
+// SIMD: q = exp(-y) - 1 by its Taylor series at y = min(x, x_max) / 2^k,
+// then k doublings q <- q (2 + q) (exp(-2y) - 1 from exp(-y) - 1), so small
+// x keep their relative precision (no 1 - exp cancellation) and the error
+// grows only by ~k rounding steps. float: x_max 20 (exp(-20) = 2e-9, below
+// float's resolution of 1), k = 5, degree 9 (truncation < 4e-9 relative at
+// y <= 0.625); double: x_max 40 (4e-18), k = 6, degree 16 (< 2e-18).
+template <class T>
+inline typename Simd<T>::Reg OneMinusExpNeg(typename Simd<T>::Reg x) {
+  using S = Simd<T>;
+  using Reg = typename S::Reg;
+  constexpr bool kFloat = std::is_same_v<T, float>;
+  constexpr int kDoublings = kFloat ? 5 : 6;
+  constexpr int kDegree = kFloat ? 9 : 16;
+  const Reg x_max = S::Set(kFloat ? T(20) : T(40));
+  const Reg y = S::Mul(S::Select(S::Gt(x, x_max), x_max, x), S::Set(T(1) / T(1 << kDoublings)));
+  const Reg one = S::Set(T(1));
+  // exp(-y) - 1 = -y (1 - y/2 (1 - y/3 (... (1 - y/d)))).
+  Reg t = one;
+  for (int n = kDegree; n >= 2; --n) t = S::Fnma(S::Mul(y, S::Set(T(1) / T(n))), t, one);
+  Reg q = S::Sub(S::Zero(), S::Mul(y, t));
+  for (int k = 0; k < kDoublings; ++k) q = S::Fma(q, q, S::Add(q, q));
+  return S::Sub(S::Zero(), q);
+}
+
 // Adds to (ux, uy, uz) the velocity induced at the lane targets (px, py, pz)
 // by segments [begin, end) of s, in index order.
 template <class T, CoreModel kModel>
@@ -198,10 +223,7 @@ inline void SegmentKernel(const SegmentSoA<T>& s, int begin, int end,
     } else if constexpr (kModel == CoreModel::kScully) {
       f = S::Mul(h2, S::Recip(S::Add(h2, S::Set(cp[i]))));
     } else if constexpr (kModel == CoreModel::kLambOseen) {
-      alignas(64) T tmp[S::kWidth];
-      S::Store(tmp, S::Mul(h2, S::Set(-cp[i])));
-      for (int l = 0; l < S::kWidth; ++l) tmp[l] = std::exp(tmp[l]);
-      f = S::Sub(one, S::Load(tmp));
+      f = OneMinusExpNeg<T>(S::Mul(h2, S::Set(cp[i])));
     } else {
       f = one;
     }
