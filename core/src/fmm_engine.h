@@ -26,6 +26,11 @@
 
 namespace rw::core::fmm {
 
+// The widest cell (radius, m) whose moments or local expansion are formed:
+// its powers r^n / n! (n <= kMaxOrder) and their products with the kernel's
+// derivatives stay far inside double range. Only outliers make such cells.
+inline constexpr double kMaxExpansionRadiusM = 1e15;
+
 // Compressed interaction lists: the sources of target cell t are
 // src[off[t] .. off[t + 1]).
 struct Lists {
@@ -58,6 +63,8 @@ class Engine {
   const MultipoleOptions& options() const { return options_; }
   const MultipoleStats& stats() const { return stats_; }
   bool single() const { return single_; }
+  // Reach (m) up to which the float near field and direct sums are used.
+  double float_window() const { return float_window_; }
   bool prepared() const { return prepared_; }
   int target_count() const { return m_; }
   // Returns the prepared targets in their original order, AoS (m).
@@ -131,6 +138,11 @@ class Engine {
   // Runs LeafRange with the kernel of the source kind and core model.
   template <class T>
   void LeafDispatch(int chunk, double* out);
+  // Marks in wide_ the target leaves whose near field reaches (leaf centre
+  // to the farthest point of a near source cell, or of the leaf) beyond the
+  // window of the near-field precision: float_window_ in float,
+  // kDoubleWindowM in double (fmm_kernels.h). Counts them in the stats.
+  void MarkWideLeaves();
   // Runs every target leaf, in fixed chunks through the ParallelFor.
   void LeafPhase(double* out);
 
@@ -139,6 +151,7 @@ class Engine {
   Mac mac_;  // Opening criterion and order in use.
   Expansion exp_;
   bool single_ = true;
+  double float_window_ = kFloatWindowMaxM;
   MultipoleStats stats_;
   std::vector<double> gauss_t_, gauss_w_;
   CoreModel model_ = CoreModel::kVatistas2;
@@ -150,7 +163,6 @@ class Engine {
   bool prepared_ = false;
   int m_ = 0;
   int n_ = 0;
-  double origin_[3] = {0.0, 0.0, 0.0};
   std::vector<double> tpts_;     // Targets in the original order, AoS (m).
   std::vector<double> tsorted_;  // Targets in tree order, AoS (m).
   std::vector<float> tf_[3];     // Targets in tree order relative to their leaf centre, padded.
@@ -158,7 +170,10 @@ class Engine {
   Tree tgt_, src_;
   std::vector<double> pstr_;     // Particle strengths / (4 pi), per tree item.
   std::vector<int> valid_;       // Tree item -> index of a finite source.
-  SegmentSoA<double> seg_d_;    // Sources in tree order relative to origin_.
+  // The sources in tree order in the site frame (kSiteOrigin): re-centring
+  // on a leaf then rounds once (x - c), and no far item moves the reference
+  // point of the others.
+  SegmentSoA<double> seg_d_;
   ParticleSoA<double> par_d_;
   std::vector<double> multipole_, local_;
   SegmentSet pieces_;               // Cut segments (piece_length_ > 0).
@@ -167,6 +182,7 @@ class Engine {
   std::vector<char> need_;          // Source cell whose moments some M2L reads.
   std::vector<int> needed_leaves_;  // The source leaves among them.
   std::vector<char> has_local_;     // Target cell with a nonzero local expansion.
+  std::vector<char> wide_;          // Target leaf whose near field runs the scaled kernel.
   std::vector<int> src_parent_;     // Source cell -> its parent (-1: root).
   std::vector<int> src_depth_;      // Source cell -> depth (root 0).
   std::vector<int> src_by_level_;   // Source cells below the root, deepest first.
