@@ -40,6 +40,11 @@ function(rw_target_flags target)
   endif()
 endfunction()
 
+# RW_FUZZ (libFuzzer targets) and RW_SANITIZE (ASan/UBSan, TSan) for every
+# target added below.
+include(cmake/RwFuzz.cmake)
+include(cmake/RwSanitize.cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -43,6 +43,9 @@ if(RW_BUILD_SERVER)
       rw_add_test(${t} ${tool}-lib)
     endforeach()
   endforeach()
+  # Fuzz targets: the corpus replays (every build) and, with RW_FUZZ, the
+  # libFuzzer executables.
+  add_subdirectory(fuzz)
   # Integration tests (real processes over DDS) register themselves here.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
     add_subdirectory(integration)
