@@ -1,6 +1,7 @@
 // The ICD topic table and its QoS (see icd_topics.h).
 #include "rw/server/icd_topics.h"
 
+#include <fastcdr/exceptions/Exception.h>
 #include <fastdds/dds/topic/TopicDescription.hpp>
 
 #include <algorithm>
@@ -11,6 +12,35 @@
 
 namespace rw::server {
 namespace {
+
+// The generated PubSubType whose deserializer never throws. fastddsgen's
+// deserialize catches only NotEnoughMemoryException: a payload with another
+// encapsulation (an XCDR2 writer, a non-zero first byte) throws
+// BadParamException out of the reader's take, into the daemon's frame
+// thread, which terminates (tests/fuzz, input_samples). Fast DDS's take
+// ignores the result of deserialize and hands the sample on as valid, so a
+// payload that does not deserialize leaves a default sample (empty key),
+// never a mix of this payload and the previous sample's fields: the
+// converters reject it with a message.
+template <typename PubSub>
+class CheckedPubSubType : public PubSub {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    bool ok = false;
+    try {
+      ok = PubSub::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      ok = false;
+    }
+    if (!ok) *static_cast<typename PubSub::type*>(data) = typename PubSub::type();
+    return ok;
+  }
+};
+
+template <typename PubSub>
+eprosima::fastdds::dds::TypeSupport Checked() {
+  return eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<PubSub>());
+}
 
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -134,21 +164,19 @@ dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role) {
 
 dds::TypeSupport IcdTypeSupport(IcdTopic topic) {
   switch (topic) {
-    case IcdTopic::kAircraftState: return dds::TypeSupport(new rotorwash::AircraftStatePubSubType());
-    case IcdTopic::kObjectSpec: return dds::TypeSupport(new rotorwash::ObjectSpecPubSubType());
-    case IcdTopic::kEnvironment: return dds::TypeSupport(new rotorwash::EnvironmentPubSubType());
-    case IcdTopic::kPersonnelState:
-      return dds::TypeSupport(new rotorwash::PersonnelStatePubSubType());
-    case IcdTopic::kFlowQuery: return dds::TypeSupport(new rotorwash::FlowQueryPubSubType());
-    case IcdTopic::kObjectPose: return dds::TypeSupport(new rotorwash::ObjectPosePubSubType());
-    case IcdTopic::kCableState: return dds::TypeSupport(new rotorwash::CableStatePubSubType());
-    case IcdTopic::kHazardGrid: return dds::TypeSupport(new rotorwash::HazardGridPubSubType());
-    case IcdTopic::kPersonnelHazard:
-      return dds::TypeSupport(new rotorwash::PersonnelHazardPubSubType());
-    case IcdTopic::kWakeGeometry: return dds::TypeSupport(new rotorwash::WakeGeometryPubSubType());
-    case IcdTopic::kFlowResult: return dds::TypeSupport(new rotorwash::FlowResultPubSubType());
-    case IcdTopic::kServerStatus: return dds::TypeSupport(new rotorwash::ServerStatusPubSubType());
-    case IcdTopic::kEvent: return dds::TypeSupport(new rotorwash::ServerEventPubSubType());
+    case IcdTopic::kAircraftState: return Checked<rotorwash::AircraftStatePubSubType>();
+    case IcdTopic::kObjectSpec: return Checked<rotorwash::ObjectSpecPubSubType>();
+    case IcdTopic::kEnvironment: return Checked<rotorwash::EnvironmentPubSubType>();
+    case IcdTopic::kPersonnelState: return Checked<rotorwash::PersonnelStatePubSubType>();
+    case IcdTopic::kFlowQuery: return Checked<rotorwash::FlowQueryPubSubType>();
+    case IcdTopic::kObjectPose: return Checked<rotorwash::ObjectPosePubSubType>();
+    case IcdTopic::kCableState: return Checked<rotorwash::CableStatePubSubType>();
+    case IcdTopic::kHazardGrid: return Checked<rotorwash::HazardGridPubSubType>();
+    case IcdTopic::kPersonnelHazard: return Checked<rotorwash::PersonnelHazardPubSubType>();
+    case IcdTopic::kWakeGeometry: return Checked<rotorwash::WakeGeometryPubSubType>();
+    case IcdTopic::kFlowResult: return Checked<rotorwash::FlowResultPubSubType>();
+    case IcdTopic::kServerStatus: return Checked<rotorwash::ServerStatusPubSubType>();
+    case IcdTopic::kEvent: return Checked<rotorwash::ServerEventPubSubType>();
   }
   assert(false && "unknown IcdTopic");
   return dds::TypeSupport();

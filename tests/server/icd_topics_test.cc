@@ -1,16 +1,21 @@
 // The ICD topic table: every row agrees with ../shared/ICD.md, the QoS of
 // each side follows the QoS notes (writers offer the table, the daemon's
 // readers request no more), and the topics can be created on a participant
-// of the loopback profile (domain 60).
+// of the loopback profile (domain 60); the type support fails cleanly on
+// payloads it cannot read.
 #include "rw/server/icd_topics.h"
 
 #include <gtest/gtest.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <cstring>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "rotorwash/rotorwash.h"
 #include "rw/server/dds_profile.h"
 
 namespace {
@@ -122,6 +127,69 @@ TEST(IcdTopicsTest, CreatesEveryTopicOnceOnAParticipant) {
   }
   p->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(p);
+}
+
+// Serializes sample with the topic's type support; returns the payload bytes.
+template <typename T>
+std::vector<uint8_t> Serialize(IcdTopic topic, T sample) {
+  dds::TypeSupport type = rw::server::IcdTypeSupport(topic);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type->getSerializedSizeProvider(&sample)());
+  EXPECT_TRUE(type->serialize(&sample, &payload));
+  return std::vector<uint8_t>(payload.data, payload.data + payload.length);
+}
+
+// Deserializes bytes with the topic's type support into *sample.
+template <typename T>
+bool Deserialize(IcdTopic topic, const std::vector<uint8_t>& bytes, T* sample) {
+  dds::TypeSupport type = rw::server::IcdTypeSupport(topic);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<uint32_t>(bytes.size());
+  return type->deserialize(&payload, sample);
+}
+
+// Regression (tests/fuzz, input_samples): a payload with an encapsulation
+// other than XCDR1 threw BadParamException out of the generated deserializer,
+// which runs inside the daemon's take and terminated the daemon. Now it
+// fails, and the sample is the default one (empty key, which the converters
+// reject) rather than the previous sample's fields.
+TEST(IcdTopicsTest, UnreadablePayloadFailsWithoutThrowingAndLeavesADefaultSample) {
+  rotorwash::AircraftState good;
+  good.aircraft_id("uh60-1");
+  good.type_name("UH-60A");
+  good.sim_time(2.5);
+  std::vector<uint8_t> bytes = Serialize(IcdTopic::kAircraftState, good);
+  ASSERT_GT(bytes.size(), 8u);
+
+  rotorwash::AircraftState out;
+  ASSERT_TRUE(Deserialize(IcdTopic::kAircraftState, bytes, &out));
+  EXPECT_EQ(out.aircraft_id().to_string(), "uh60-1");
+
+  // XCDR2 little endian (encapsulation id 0x0007): what an XCDR2 writer sends.
+  std::vector<uint8_t> xcdr2 = bytes;
+  xcdr2[1] = 0x07;
+  bool ok = true;
+  EXPECT_NO_THROW(ok = Deserialize(IcdTopic::kAircraftState, xcdr2, &out));
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(out.aircraft_id().to_string(), "");
+  EXPECT_EQ(out.sim_time(), 0.0);
+
+  // A non-zero first encapsulation byte.
+  std::vector<uint8_t> bad_first = bytes;
+  bad_first[0] = 0x01;
+  ASSERT_TRUE(Deserialize(IcdTopic::kAircraftState, bytes, &out));
+  EXPECT_NO_THROW(ok = Deserialize(IcdTopic::kAircraftState, bad_first, &out));
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(out.aircraft_id().to_string(), "");
+
+  // A payload cut inside type_name: the key of the previous sample must not
+  // survive next to this one's partial fields.
+  ASSERT_TRUE(Deserialize(IcdTopic::kAircraftState, bytes, &out));
+  std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + 20);
+  EXPECT_NO_THROW(ok = Deserialize(IcdTopic::kAircraftState, cut, &out));
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(out.aircraft_id().to_string(), "");
+  EXPECT_EQ(out.type_name().to_string(), "");
 }
 
 }  // namespace

@@ -111,7 +111,9 @@ eprosima::fastdds::dds::DataWriterQos IcdWriterQos(IcdTopic topic,
 eprosima::fastdds::dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role);
 
 // Returns a new TypeSupport of the ICD type of topic (the fastddsgen
-// PubSubType, registered under its IDL name).
+// PubSubType, registered under its IDL name), whose deserialize never
+// throws: a payload it cannot read returns false and leaves a
+// default-constructed sample (empty key) for the caller's validation.
 eprosima::fastdds::dds::TypeSupport IcdTypeSupport(IcdTopic topic);
 
 // Registers the ICD type of every topic on participant (a type already
