@@ -14,6 +14,9 @@ packages=(
   python3 iproute2
   cyclonedds-dev cyclonedds-tools   # the other-vendor station of the integration tests
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
+  # tests/fuzz: clang and its libFuzzer / sanitizer runtimes (RW_FUZZ=ON),
+  # llvm-symbolizer for readable sanitizer stacks.
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

@@ -2,6 +2,12 @@
 # Installs the Debian packages, builds everything (Release, warnings on) and
 # runs the whole test suite. Exits non-zero on any failure.
 # Usage (as root, from anywhere): bash tests/run_all.sh [build-dir]
+# Optional passes (off by default; tests/fuzz/README.md):
+#   RW_CI_ASAN=1  also build the suite with ASan + UBSan into <build>-asan
+#                 and run it;
+#   RW_CI_FUZZ=1  also run a short bounded libFuzzer pass (clang build in
+#                 <build>-fuzz, RW_CI_FUZZ_RUNS executions per target,
+#                 default 20000).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-"$top/build"}
@@ -12,3 +18,13 @@ cmake --build "$build" -j"$jobs"
 # Every DDS participant in the tests uses config/dds/loopback.xml.
 export RW_DDS_PROFILE="$top/config/dds/loopback.xml"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
+
+if [ "${RW_CI_ASAN:-0}" = 1 ]; then
+  cmake -S "$top" -B "$build-asan" -DCMAKE_BUILD_TYPE=Release -DRW_BUILD_TESTS=ON \
+    -DRW_BUILD_BENCH=OFF -DRW_SANITIZE=address,undefined
+  cmake --build "$build-asan" -j"$jobs"
+  ctest --test-dir "$build-asan" --output-on-failure -j"$jobs"
+fi
+if [ "${RW_CI_FUZZ:-0}" = 1 ]; then
+  bash "$top/tests/fuzz/run_fuzz.sh" "$build-fuzz" "${RW_CI_FUZZ_RUNS:-20000}" 300
+fi
