@@ -19,11 +19,27 @@ Status Fail(const ObjectSpec& spec, const std::string& field, const std::string&
   return Status::Error("object '" + spec.object_id + "': field '" + field + "' " + what);
 }
 
-Status Positive(const ObjectSpec& spec, double v, const std::string& field) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    return Fail(spec, field, "must be a finite number > 0 (got " + Num(v) + ")");
+// Bounds of the dimensions (m) and the mass (kg) a body may have: from a
+// 1 mm wire or a 1 g scrap to a 1 km, 1000 t object. Beyond them ODE's
+// inertia of the body underflows to 0 or overflows (a 1e-300 m box), and
+// ODE aborts the process in dBodySetMass (tests/fuzz, input_samples).
+constexpr double kMinDimensionM = 1e-3;
+constexpr double kMaxDimensionM = 1e3;
+constexpr double kMinMassKg = 1e-3;
+constexpr double kMaxMassKg = 1e6;
+
+Status InRange(const ObjectSpec& spec, double v, double lo, double hi, const std::string& field,
+               const std::string& unit) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    return Fail(spec, field,
+                "must be in [" + Num(lo) + ", " + Num(hi) + "] " + unit + " (got " + Num(v) + ")");
   }
   return Status::Ok();
+}
+
+// A dimension: finite and within the bounds above.
+Status Dimension(const ObjectSpec& spec, double v, const std::string& field) {
+  return InRange(spec, v, kMinDimensionM, kMaxDimensionM, field, "m");
 }
 
 Status NonNegative(const ObjectSpec& spec, double v, const std::string& field) {
@@ -61,30 +77,30 @@ Status ValidateObjectSpec(const ObjectSpec& spec) {
   const Eigen::Vector3d& d = spec.dimensions;
   switch (spec.shape) {
     case ShapeKind::kBox:
-      if (Status e = Positive(spec, d.x(), "dimensions[0] (box x edge)"); !e.ok()) return e;
-      if (Status e = Positive(spec, d.y(), "dimensions[1] (box y edge)"); !e.ok()) return e;
-      if (Status e = Positive(spec, d.z(), "dimensions[2] (box z edge)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.x(), "dimensions[0] (box x edge)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.y(), "dimensions[1] (box y edge)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.z(), "dimensions[2] (box z edge)"); !e.ok()) return e;
       break;
     case ShapeKind::kSphere:
-      if (Status e = Positive(spec, d.x(), "dimensions[0] (sphere radius)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.x(), "dimensions[0] (sphere radius)"); !e.ok()) return e;
       break;
     case ShapeKind::kCylinder:
-      if (Status e = Positive(spec, d.x(), "dimensions[0] (cylinder radius)"); !e.ok()) return e;
-      if (Status e = Positive(spec, d.z(), "dimensions[2] (cylinder length)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.x(), "dimensions[0] (cylinder radius)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.z(), "dimensions[2] (cylinder length)"); !e.ok()) return e;
       break;
     case ShapeKind::kCapsule:
-      if (Status e = Positive(spec, d.x(), "dimensions[0] (capsule radius)"); !e.ok()) return e;
-      if (Status e = Positive(spec, d.z(), "dimensions[2] (capsule length)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.x(), "dimensions[0] (capsule radius)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.z(), "dimensions[2] (capsule length)"); !e.ok()) return e;
       if (d.z() < 2.0 * d.x()) {
         return Fail(spec, "dimensions", "capsule length (tip to tip, z) must be >= 2 x radius (x)");
       }
       break;
     case ShapeKind::kCable:
-      if (Status e = Positive(spec, d.x(), "dimensions[0] (cable diameter)"); !e.ok()) return e;
-      if (Status e = Positive(spec, d.z(), "dimensions[2] (cable length)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.x(), "dimensions[0] (cable diameter)"); !e.ok()) return e;
+      if (Status e = Dimension(spec, d.z(), "dimensions[2] (cable length)"); !e.ok()) return e;
       break;
   }
-  if (Status e = Positive(spec, spec.mass_kg, "mass_kg"); !e.ok()) return e;
+  if (Status e = InRange(spec, spec.mass_kg, kMinMassKg, kMaxMassKg, "mass_kg", "kg"); !e.ok()) return e;
   if (Status e = NonNegative(spec, spec.friction, "friction"); !e.ok()) return e;
   if (!std::isfinite(spec.restitution) || spec.restitution < 0.0 || spec.restitution > 1.0) {
     return Fail(spec, "restitution", "must be in [0, 1] (got " + Num(spec.restitution) + ")");

@@ -73,8 +73,9 @@ struct ObjectSpec {
 };
 
 // Returns true if spec is complete and physical: id 1..63 characters; the
-// dimensions its shape uses finite and > 0 (capsule length >= 2 radius, cable
-// link length L / cable_segments > diameter); mass finite > 0; friction finite
+// dimensions its shape uses in [1e-3, 1e3] m (capsule length >= 2 radius,
+// cable link length L / cable_segments > diameter); mass in [1e-3, 1e6] kg
+// (beyond these ODE's inertia underflows or overflows); friction finite
 // >= 0; restitution in [0, 1]; aero k1, k2, cd0, reference_area_m2 finite >= 0,
 // aero cp_separated in [-3, 0]
 // and a valid table if any; position finite; orientation finite with a norm
