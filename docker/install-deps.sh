@@ -12,8 +12,13 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libsystemd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 iproute2
+  openssl tcpdump  # DDS Security: the test PKI (config/dds/secure/make_pki.sh), the loopback capture test
   cyclonedds-dev cyclonedds-tools   # the other-vendor station of the integration tests
   systemd  # systemd-analyze, for tests/integration/systemd_unit_test.sh
+  libncurses-dev libcpp-httplib-dev  # rotorwash-station's terminal and web views
+  chromium  # headless, for the web view's browser test (tests/integration/station_web_test.py)
+  libsqlite3-dev  # rotorwash-station --record FILE.sqlite
+  gnuplot-nox     # rotorwash-station report --plots DIR
   # tests/fuzz: clang and its libFuzzer / sanitizer runtimes (RW_FUZZ=ON),
   # llvm-symbolizer for readable sanitizer stacks.
   clang-14 libclang-rt-14-dev llvm-14

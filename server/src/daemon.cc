@@ -73,6 +73,7 @@ core::Status Daemon::Impl::Init() {
   dds.profile_file = ResolveConfigPath(config_, config_.dds_profile_file);
   dds.profile_name = config_.dds_profile_name;
   dds.domain = static_cast<uint32_t>(config_.domain);
+  dds.security = DaemonSecurityFiles(config_);
   auto io = DdsIo::Create(dds);
   if (!io.ok()) return io.status().WithContext("dds");
   io_ = std::move(io).value();
@@ -141,6 +142,7 @@ void Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   aircraft_.Collect(driven, now_s, frame_wall_s, frame_sim_end, &inputs_.aircraft,
                     &newly_silent_, &dropped_);
   HandleLifecycle();
+  AddArrivedObjects();
   inputs_.personnel.clear();
   for (const auto& [id, p] : people_) inputs_.personnel.push_back(p);
   inputs_.queries.clear();

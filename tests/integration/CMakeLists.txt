@@ -53,6 +53,7 @@ rw_station_test(bad_inputs 103 120 NEEDS_DAEMON)
 rw_station_test(federation 104 150 NEEDS_DAEMON)
 rw_station_test(cable_swing 105 150 NEEDS_DAEMON)
 rw_station_test(realtime_rate 106 90 NEEDS_DAEMON SERIAL)
+rw_station_test(stovl_deck 109 150 NEEDS_DAEMON)
 
 # ---- systemd unit and install rules (branch systemd) ----------------------
 # `cmake --install` into a DESTDIR stage puts binaries, config, catalog, DDS
@@ -97,3 +98,29 @@ if(CycloneDDS_FOUND AND RW_CYCLONE_IDLC AND TARGET rotorwashd)
   rw_station_test(cyclone_station 107 90 NEEDS_DAEMON)
 endif()
 rw_station_test(many_objects 108 120 NEEDS_DAEMON)
+# rotorwash-sim --site-config and the driven-clock daemon give the same poses
+# bit for bit (domains 161..180 are the second block of test domain ids).
+if(TARGET rotorwash-sim)
+  rw_station_test(sim_daemon_agree 161 120 NEEDS_DAEMON)
+endif()
+
+# rotorwash-station's web view in headless Chromium (station_web_test.py);
+# exits 77 (skipped) without chromium.
+rw_station_test(station_web 201 240 NEEDS_DAEMON)
+if(TEST integration_station_web)
+  set_tests_properties(integration_station_web PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+# Issue 12 (branch station-record): SQLite recording, replay, watch, report
+# and the shipped scenarios; domain ids 181..200 (station_replay uses 181 and
+# 182).
+rw_station_test(station_replay 181 120 NEEDS_DAEMON)
+rw_station_test(station_report 183 150 NEEDS_DAEMON)
+rw_station_test(station_scenarios 185 300 NEEDS_DAEMON)
+# DDS Security (issue 13): a test PKI made by config/dds/secure/make_pki.sh
+# with openssl at test time; domain ids 216..232.
+rw_station_test(security_access 216 120 NEEDS_DAEMON)
+rw_station_test(security_capture 217 120 NEEDS_DAEMON)
+if(TEST integration_security_capture)
+  # 77: tcpdump missing or not allowed to capture (the test says which).
+  set_tests_properties(integration_security_capture PROPERTIES SKIP_RETURN_CODE 77)
+endif()

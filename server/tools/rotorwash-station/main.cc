@@ -4,16 +4,33 @@
 // running rotorwashd over DDS and records every sample it receives.
 //
 // Usage:
-//   rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N]
+//   rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
+//                     [--max-sim-time S] [--realtime]
+//                     [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]
+//                     [--security FILE]
 //   rotorwash-station check SCRIPT.yaml
+//   rotorwash-station watch ...   (watch.h)
+//   rotorwash-station replay ...  (replay.h)
+//   rotorwash-station report ...  (report.h)
 //   --record        write DIR/<topic>.jsonl per topic, DIR/station.jsonl (the
-//                   player's steps) and DIR/summary.json (recorder.h)
+//                   player's steps) and DIR/summary.json (recorder.h); a path
+//                   ending in .sqlite or .db: one SQLite file (sqlite_recorder.h)
+//   --max-sim-time  end the script at this sim time (s), e.g. to run a
+//                   scenario briefly in a test
+//   --realtime      play the script in realtime clock (no lockstep), e.g. a
+//                   driven-clock scenario against a real-time daemon
 //   --domain        DDS domain id (0..232); default 0
 //   --dds-profile   Fast DDS XML profile; default rw::server::DefaultDdsProfilePath()
 //                   (RW_DDS_PROFILE, else config/dds/loopback.xml)
 //   --record-inputs also read and record the input topics (what other stations write)
 //   --skip          topics not written to files (still counted), e.g. wake_geometry
+//   --view          the terminal view (views.h): auto (default: redrawn in place
+//                   on a terminal, plain lines otherwise), screen, plain, none
+//   --web           serve the web view on PORT (0: any free port; the address
+//                   goes to stderr); --web-bind the address (default 127.0.0.1)
+//   --security      DDS Security: a YAML file whose section security: names the
+//                   six files (rw/server/dds_security.h); default: no security
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command
@@ -22,16 +39,24 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 #include "player.h"
 #include "recorder.h"
+#include "replay.h"
+#include "report.h"
 #include "rw/server/dds_profile.h"
+#include "live_model.h"
 #include "script.h"
 #include "station_dds.h"
+#include "views.h"
+#include "watch.h"
 
 namespace {
 
@@ -40,9 +65,15 @@ constexpr int kExitRuntime = 1;
 constexpr int kExitBadInput = 2;
 
 const char* kUsage =
-    "usage: rotorwash-station run SCRIPT.yaml [--record DIR] [--domain N] [--dds-profile FILE]\n"
-    "                         [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
-    "       rotorwash-station check SCRIPT.yaml\n";
+    "usage: rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]\n"
+    "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
+    "                         [--max-sim-time S] [--realtime]\n"
+    "                         [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]\n"
+    "                         [--security FILE]\n"
+    "       rotorwash-station check SCRIPT.yaml\n"
+    "       rotorwash-station watch [--record FILE|DIR] [--domain N] [--duration S] ...\n"
+    "       rotorwash-station replay FILE.sqlite [--domain N] [--rate X] [--inputs] ...\n"
+    "       rotorwash-station report FILE.sqlite --plots DIR\n";
 
 std::atomic<bool> g_stop{false};
 
@@ -79,11 +110,23 @@ int main(int argc, char** argv) {
     return args.empty() ? kExitBadInput : kExitOk;
   }
   const std::string command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "report") return rw::station::RunReport(rest);
+  if (command == "replay" || command == "watch") {
+    std::signal(SIGINT, OnSignal);
+    std::signal(SIGTERM, OnSignal);
+    return command == "replay" ? rw::station::RunReplay(rest, &g_stop)
+                               : rw::station::RunWatch(rest, &g_stop);
+  }
   if (command != "run" && command != "check") return BadInput("unknown command \"" + command + "\"");
-  std::string script_path, record_dir, profile = rw::server::DefaultDdsProfilePath();
+  std::string script_path, record_dir, security, profile = rw::server::DefaultDdsProfilePath();
   uint32_t domain = 0;
   bool record_inputs = false;
+  std::optional<double> max_sim_time;
+  bool realtime = false;
   std::vector<std::string> skip;
+  rw::station::ViewOptions views_options;
+  bool view_given = false, web_bind_given = false;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](std::string* out) {
@@ -100,11 +143,42 @@ int main(int argc, char** argv) {
       if (!rw::server::ParseDdsDomainId(v, &domain, &error)) return BadInput(error);
     } else if (a == "--dds-profile") {
       if (!value(&profile)) return BadInput("--dds-profile needs a file");
+    } else if (a == "--max-sim-time") {
+      char* end = nullptr;
+      if (!value(&v)) return BadInput("--max-sim-time needs seconds");
+      const double t = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(t)) {
+        return BadInput("--max-sim-time needs a sim time in seconds, got \"" + v + "\"");
+      }
+      max_sim_time = t;
+    } else if (a == "--realtime") {
+      realtime = true;
+    } else if (a == "--security") {
+      if (!value(&security)) return BadInput("--security needs a file");
     } else if (a == "--record-inputs") {
       record_inputs = true;
     } else if (a == "--skip") {
       if (!value(&v)) return BadInput("--skip needs topic names");
       for (const auto& t : SplitCommas(v)) skip.push_back(t.rfind("rotorwash/", 0) == 0 ? t.substr(10) : t);
+    } else if (a == "--view") {
+      if (!value(&v)) return BadInput("--view needs auto, screen, plain or none");
+      if (!rw::station::ParseTerminalMode(v, &views_options.terminal)) {
+        return BadInput("--view: \"" + v + "\" is not auto, screen, plain or none");
+      }
+      view_given = true;
+    } else if (a == "--web") {
+      if (!value(&v)) return BadInput("--web needs a port");
+      char* end = nullptr;
+      const long port = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || port < 0 || port > 65535) {
+        return BadInput("--web: \"" + v + "\" is not a port (0..65535; 0: any free port)");
+      }
+      views_options.web_port = static_cast<int>(port);
+    } else if (a == "--web-bind") {
+      if (!value(&views_options.web_bind) || views_options.web_bind.empty()) {
+        return BadInput("--web-bind needs an address");
+      }
+      web_bind_given = true;
     } else if (!a.empty() && a[0] == '-') {
       return BadInput("unknown option " + a);
     } else if (script_path.empty()) {
@@ -114,14 +188,21 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty())) {
+  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time ||
+                             realtime || view_given || views_options.web_port >= 0 ||
+                             web_bind_given || !security.empty())) {
     return BadInput("check takes only the script");
   }
+  if (web_bind_given && views_options.web_port < 0) return BadInput("--web-bind needs --web PORT");
 
   auto script = rw::station::LoadScript(script_path);
   if (!script.ok()) {
     std::fprintf(stderr, "rotorwash-station: %s\n", script.message().c_str());
     return kExitBadInput;
+  }
+  if (realtime) {
+    script.value().clock = rw::station::ClockMode::kRealtime;
+    script.value().lockstep = false;
   }
   if (command == "check") {
     std::printf("%s: ok (%zu aircraft, %zu steps)\n", script_path.c_str(),
@@ -147,6 +228,21 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
 
+  // The live views; stopped (the terminal restored) before the summary.
+  rw::station::LiveModel live;
+  if (script.value().clock == rw::station::ClockMode::kDriven) {
+    const auto span = rw::station::PlannedSimSpan(script.value());
+    live.SetProgressPlan(span.first, span.second);
+  }
+  auto views = rw::station::StartViews(&live, views_options);
+  if (!views.ok()) {
+    std::fprintf(stderr, "rotorwash-station: %s\n", views.message().c_str());
+    recorder.value()->WriteSummary(kExitRuntime, views.message());
+    return kExitRuntime;
+  }
+  recorder.value()->SetMeta("command", "run");
+  recorder.value()->SetMeta("script", script_path);
+
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
 
@@ -158,28 +254,39 @@ int main(int argc, char** argv) {
     options.domain_id = domain;
     options.record_inputs = record_inputs;
     options.writer_qos = script.value().writer_qos;
+    options.live = &live;
+    options.security_file = security;
+    options.used_topics = script.value().used_topics;
     auto dds = rw::station::StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
+      views.value().reset();
       std::fprintf(stderr, "rotorwash-station: %s\n", dds.message().c_str());
       recorder.value()->WriteSummary(kExitRuntime, dds.message());
       return kExitRuntime;
     }
     rw::station::Player player(script.value(), dds.value().get(), recorder.value().get(), &g_stop);
+    if (max_sim_time) player.set_max_sim_time(*max_sim_time);
     const rw::core::Status status = player.Run();
+    if (status.ok() && player.cut()) message = "cut at --max-sim-time";
     if (!status.ok()) {
       exit_code = kExitRuntime;
       message = status.message();
       std::fprintf(stderr, "rotorwash-station: %s\n", message.c_str());
     }
     if (!player.crashed()) player.DisposeOwn();
+    live.SetFinished();
     if (player.crashed()) {
-      // A crashing station: nothing is disposed or unregistered.
+      // A crashing station: nothing is disposed or unregistered (the
+      // terminal is restored).
+      views.value().reset();
       recorder.value()->WriteSummary(exit_code, "crashed on purpose");
       std::fflush(nullptr);
       _exit(exit_code);
     }
-    // dds goes out of scope here: the entities are deleted before the
-    // recorder closes its files.
+    // The views stop before the DDS entities that feed them are deleted
+    // (the web view's clients see the end); dds goes out of scope here: the
+    // entities are deleted before the recorder closes its files.
+    views.value().reset();
   }
   recorder.value()->WriteSummary(exit_code, message);
   return exit_code;
