@@ -68,6 +68,7 @@ if(TARGET rotorwash-station-lib)
   target_sources(rotorwash-station-lib PRIVATE ${rw_station_page_cc})
   target_include_directories(rotorwash-station-lib PRIVATE ${CURSES_INCLUDE_DIRS})
   target_link_libraries(rotorwash-station-lib PUBLIC ${CURSES_LIBRARIES} PkgConfig::CPP_HTTPLIB)
+endif()
 # rotorwash-station records to SQLite (libsqlite3-dev) and plots with gnuplot
 # (gnuplot-nox, run as a program at report time, not linked).
 if(TARGET rotorwash-station-lib)
