@@ -19,6 +19,9 @@ packages=(
   chromium  # headless, for the web view's browser test (tests/integration/station_web_test.py)
   libsqlite3-dev  # rotorwash-station --record FILE.sqlite
   gnuplot-nox     # rotorwash-station report --plots DIR
+  # tests/fuzz: clang and its libFuzzer / sanitizer runtimes (RW_FUZZ=ON),
+  # llvm-symbolizer for readable sanitizer stacks.
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()
