@@ -79,6 +79,17 @@ Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> a
   if (!(params.release_steps_per_convection_step >= 1 &&
         params.release_steps_per_convection_step <= 64))
     return fail("wake model: release_steps_per_convection_step must be in [1, 64]");
+  if (!(params.coarse2_turns >= 0.0 && params.coarse2_turns <= params.turns))
+    return fail("wake model: coarse2_turns must be in [0, turns] (0: off)");
+  if (!(params.coarse4_turns >= 0.0 && params.coarse4_turns <= params.turns))
+    return fail("wake model: coarse4_turns must be in [0, turns] (0: off)");
+  if (params.coarse2_turns > 0.0 && params.coarse4_turns > 0.0 &&
+      params.coarse4_turns < params.coarse2_turns)
+    return fail("wake model: coarse4_turns must be >= coarse2_turns when both are set");
+  if (!(params.multirate_steps >= 1 && params.multirate_steps <= 16))
+    return fail("wake model: multirate_steps must be in [1, 16] (1: off)");
+  if (!(params.multirate_turns >= 0.0 && params.multirate_turns <= params.turns))
+    return fail("wake model: multirate_turns must be in [0, turns]");
 
   std::unique_ptr<WakeModel> m(new WakeModel());
   m->aircraft_ = std::move(aircraft);
@@ -114,6 +125,17 @@ Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> a
   // The slowest rotor sets the count so that every rotor keeps >= turns.
   const double steps_per_turn = 2.0 * kPi / (omega_min * m->time_step_s_);
   m->segments_per_filament_ = std::max(2, static_cast<int>(std::ceil(params.turns * steps_per_turn)));
+  // Coarsening starts at a node index of at least 1 (node 0 sits on the
+  // blade); off: beyond the oldest node.
+  const int never = m->segments_per_filament_ + 1;
+  auto first_node = [&](double turns) {
+    return turns > 0.0 ? std::max(1, static_cast<int>(std::lround(turns * steps_per_turn))) : never;
+  };
+  m->coarse2_node_ = first_node(params.coarse2_turns);
+  m->coarse4_node_ = first_node(params.coarse4_turns);
+  m->multirate_node_ = params.multirate_steps > 1 && params.release_steps_per_convection_step > 1
+                           ? std::max(1, static_cast<int>(std::lround(params.multirate_turns * steps_per_turn)))
+                           : never;
   return m;
 }
 
@@ -153,6 +175,7 @@ std::unique_ptr<WakeState> WakeModel::NewState() const {
   s.young_vel0.setZero(3, young);
   s.young_nodes.setZero(3, young);
   s.stage_nodes.setZero(3, k > 1 ? slots : 0);
+  s.held_vel.setZero(3, params_.multirate_steps > 1 && k > 1 ? slots : 0);
   const int bound = params_.root_trailer ? filament_count() : 0;
   s.segments.Reserve(2 * (filament_count() * (segments_per_filament_ + 1) + bound));
   s.azimuth.assign(rotors_.size(), 0.0);
@@ -250,6 +273,42 @@ struct WakeOps {
     return BladePoint(m, s, fil.rotor, fil.blade, x);
   }
 
+  // Coarser far wake (WakeParams::coarse2_turns, coarse4_turns): returns
+  // true if node k of a filament whose oldest node is `last` is a kept
+  // marker, given the release steps taken (node k was released at step
+  // steps - k). Kept: every node younger than coarse2_node, the oldest, and
+  // beyond coarse2_node (coarse4_node) the nodes released at a multiple of
+  // 2 (4) release steps, so a node keeps its role as it ages.
+  static bool Kept(const WakeModel& m, long long steps, int k, int last) {
+    if (k < m.coarse2_node() && k < m.coarse4_node()) return true;
+    if (k >= last) return true;
+    const long long every = k >= m.coarse4_node() ? 4 : 2;
+    return (steps - k) % every == 0;
+  }
+
+  // Accumulates segments between two kept markers into one: the arc-length
+  // mean of their circulation and core radius (a single segment passes
+  // through unchanged, bit for bit).
+  struct Merged {
+    int n = 0;
+    double g = 0.0, rc = 0.0;        // The single segment's (n == 1).
+    double gl = 0.0, rcl = 0.0, l = 0.0, gsum = 0.0, rcsum = 0.0;
+    void Add(double gi, double rci, double li) {
+      if (n == 0) {
+        g = gi;
+        rc = rci;
+      }
+      ++n;
+      gl += gi * li;
+      rcl += rci * li;
+      l += li;
+      gsum += gi;
+      rcsum += rci;
+    }
+    double Gamma() const { return n == 1 ? g : (l > 0.0 ? gl / l : gsum / n); }
+    double CoreRadius() const { return n == 1 ? rc : (l > 0.0 ? rcl / l : rcsum / n); }
+  };
+
   // Appends a segment and, with a ground plane, its mirror image in the plane
   // z = deck with the opposite circulation (no flow through the plane). The
   // frame-step (real-time) wake leaves out segments of exactly zero
@@ -281,10 +340,17 @@ struct WakeOps {
       if (new_tips != nullptr) {
         Emit(m, s, new_tips->col(f), pos.col(s.Slot(f, 0)), Sign(m, f) * gb, rc0, out);
       }
+      int ka = 0;
+      Merged acc;
       for (int k = 0; k < s.live; ++k) {
         double g, rc;
         Segment(m, s, f, k, &g, &rc);
-        Emit(m, s, pos.col(s.Slot(f, k)), pos.col(s.Slot(f, k + 1)), g, rc, out);
+        const Eigen::Vector3d a = pos.col(s.Slot(f, k)), b = pos.col(s.Slot(f, k + 1));
+        acc.Add(g, rc, (b - a).norm());
+        if (!Kept(m, s.steps, k + 1, s.live)) continue;
+        Emit(m, s, pos.col(s.Slot(f, ka)), b, acc.Gamma(), acc.CoreRadius(), out);
+        acc = Merged();
+        ka = k + 1;
       }
       // The bound vortex closes the root and tip trailers of a blade.
       if (m.filaments()[f].root) {
@@ -295,20 +361,56 @@ struct WakeOps {
     }
   }
 
+  // Packs the kept markers of every filament of pos (every live node unless
+  // the far wake is coarsened) into s.free_pts from column q; returns the
+  // column after the last.
+  // held: the markers from multirate_node on are not evaluated this step
+  // (they keep s.held_vel).
+  static int PackMarkers(const WakeModel& m, WakeData& s, const Eigen::Matrix3Xd& pos, int q,
+                         bool held = false) {
+    const int end = held ? std::min(s.live + 1, m.multirate_node()) : s.live + 1;
+    for (int f = 0; f < s.filament_count; ++f)
+      for (int k = 0; k < end; ++k)
+        if (Kept(m, s.steps, k, s.live)) s.free_pts.col(q++) = pos.col(s.Slot(f, k));
+    return q;
+  }
+
+  // Writes into vel the velocity (s.free_vel from column q, as PackMarkers
+  // packed them, plus u_inf) of every live node: the kept markers' own, the
+  // others' interpolated linearly in node index between their kept
+  // neighbours along the filament. Returns the column after the last.
+  // held: the markers from multirate_node on take s.held_vel.
+  static int UnpackMarkers(const WakeModel& m, WakeData& s, int q, const Eigen::Vector3d& u_inf,
+                           Eigen::Matrix3Xd* vel, bool held = false) {
+    const int end = held ? std::min(s.live + 1, m.multirate_node()) : s.live + 1;
+    for (int f = 0; f < s.filament_count; ++f) {
+      for (int k = end; k <= s.live; ++k) vel->col(s.Slot(f, k)) = s.held_vel.col(s.Slot(f, k));
+      int ka = 0;
+      for (int k = 0; k < end; ++k) {
+        if (!Kept(m, s.steps, k, s.live)) continue;
+        const int sl = s.Slot(f, k);
+        vel->col(sl) = s.free_vel.col(q++) + u_inf;
+        for (int i = ka + 1; i < k; ++i) {
+          const double w = static_cast<double>(i - ka) / (k - ka);
+          const int sa = s.Slot(f, ka);
+          vel->col(s.Slot(f, i)) = vel->col(sa) + w * (vel->col(sl) - vel->col(sa));
+        }
+        ka = k;
+      }
+      // Nodes between the last evaluated one and the held region keep their
+      // held velocities (interpolated at their last evaluated step).
+      for (int i = ka + 1; i < end; ++i) vel->col(s.Slot(f, i)) = s.held_vel.col(s.Slot(f, i));
+    }
+    return q;
+  }
+
   // Velocity (freestream + induced) at every live node of pos into vel.
   static void NodeVelocities(const WakeModel& m, WakeData& s, const Eigen::Matrix3Xd& pos,
                              InducedVelocityEvaluator& ev, Eigen::Matrix3Xd* vel) {
-    const int nf = s.filament_count;
-    const int per = s.live + 1;
-    const int n = nf * per;
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < per; ++k) s.free_pts.col(f * per + k) = pos.col(s.Slot(f, k));
+    const int n = PackMarkers(m, s, pos, 0);
     ev.Evaluate(s.segments, m.params().core_model, s.free_pts.leftCols(n),
                 s.free_vel.leftCols(n));
-    const Eigen::Vector3d u_inf = s.env.Freestream();
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < per; ++k)
-        vel->col(s.Slot(f, k)) = s.free_vel.col(f * per + k) + u_inf;
+    UnpackMarkers(m, s, 0, s.env.Freestream(), vel);
   }
 
   static void ClampAbovePlane(const WakeModel& m, const WakeData& s, Eigen::Matrix3Xd* pos,
@@ -407,6 +509,7 @@ struct WakeOps {
     CutOverstretched(m, s, s.steps + 1);
     s.time_s += dt;
     ++s.steps;
+    ++s.convection_steps;
   }
 
   // Wall-jet decay. A tip vortex that has reached the ground rolls outward
@@ -542,12 +645,19 @@ struct WakeOps {
         Emit(m, s, young.col(f * kk + i), b, sign * gb * Fade(m, i),
              CoreRadius(m, rotor, gb, (i + 0.5) * h), out);
       }
-      for (int k = 0; k < s.live && ny + k < n; ++k) {
+      const int last = std::min(s.live, n - ny);  // Oldest node of this geometry.
+      int ka = 0;
+      Merged acc;
+      for (int k = 0; k < last; ++k) {
         const int sl = s.Slot(f, k), sl1 = s.Slot(f, k + 1);
         const double g0 = s.birth_gamma[sl];
         const double age = 0.5 * (s.age[sl] + s.age[sl1]) + age_shift;
-        Emit(m, s, pos.col(sl), pos.col(sl1), sign * g0 * s.decay[sl] * Fade(m, ny + k),
-             CoreRadius(m, rotor, g0, age), out);
+        acc.Add(sign * g0 * s.decay[sl] * Fade(m, ny + k), CoreRadius(m, rotor, g0, age),
+                (pos.col(sl1) - pos.col(sl)).norm());
+        if (!Kept(m, s.steps, k + 1, last)) continue;
+        Emit(m, s, pos.col(s.Slot(f, ka)), pos.col(sl1), acc.Gamma(), acc.CoreRadius(), out);
+        acc = Merged();
+        ka = k + 1;
       }
       if (m.filaments()[f].root) {
         Emit(m, s, newest(f), newest(f - 1), -sign * gb, m.rotors()[rotor].initial_core_radius_m,
@@ -626,9 +736,17 @@ struct WakeOps {
         s.young_origin.col(f * kk + j - 1) = pose.position + pose.orientation * rot.spec->hub_offset_m;
       }
     }
+    // Multirate: the old markers are evaluated only every multirate_steps-th
+    // step; in between they keep their held velocities.
+    const bool held = m.multirate_node() <= s.live &&
+                      s.convection_steps % m.params().multirate_steps != 0;
     // Predictor of the existing markers: the wake at t0.
     BuildStage(m, s, 0, s.young_nodes, s.nodes, 0.0, &s.segments);
-    NodeVelocities(m, s, s.nodes, ev, &s.vel);
+    {
+      const int n = PackMarkers(m, s, s.nodes, 0, held);
+      ev.Evaluate(s.segments, core, s.free_pts.leftCols(n), s.free_vel.leftCols(n));
+      UnpackMarkers(m, s, 0, u_inf, &s.vel, held);
+    }
     // Predictor of the young markers, at their release points and times.
     for (int j = 1; j < mr; ++j) {
       const double tj = j * h;
@@ -642,18 +760,18 @@ struct WakeOps {
     ExtrapolateStage(m, s, mr, h, &s.pos_pred);
     // Corrector: every marker in the wake at t0 + H.
     BuildStage(m, s, mr, s.young_nodes, s.pos_pred, big_h, &s.segments);
-    int q = 0;
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < per; ++k) s.free_pts.col(q++) = s.pos_pred.col(s.Slot(f, k));
+    int q = PackMarkers(m, s, s.pos_pred, 0, held);
     for (int f = 0; f < nf; ++f)
       for (int i = 1; i < mr; ++i) s.free_pts.col(q++) = s.young_nodes.col(f * kk + i);
     ev.Evaluate(s.segments, core, s.free_pts.leftCols(q), s.free_vel.leftCols(q));
-    q = 0;
+    q = UnpackMarkers(m, s, 0, u_inf, &s.vel_pred, held);
+    const bool multirate = s.held_vel.cols() > 0;
     for (int f = 0; f < nf; ++f)
       for (int k = 0; k < per; ++k) {
         const int sl = s.Slot(f, k);
-        const Eigen::Vector3d u1 = s.free_vel.col(q++) + u_inf;
-        CommitNode(m, s, f, k, s.nodes.col(sl) + 0.5 * big_h * (s.vel.col(sl) + u1), big_h);
+        if (multirate) s.held_vel.col(sl) = 0.5 * (s.vel.col(sl) + s.vel_pred.col(sl));
+        CommitNode(m, s, f, k, s.nodes.col(sl) + 0.5 * big_h * (s.vel.col(sl) + s.vel_pred.col(sl)),
+                   big_h);
       }
     // Release: shift every ring by mr; node i < mr is the marker released
     // i release steps before t0 + H (node 0 on the blade).
@@ -683,6 +801,7 @@ struct WakeOps {
     CutOverstretched(m, s, s.steps + mr);
     s.time_s += big_h;
     s.steps += mr;
+    ++s.convection_steps;
   }
 
   static void BuildCurrent(const WakeModel& m, const WakeData& s, SegmentSet* out) {

@@ -28,6 +28,7 @@ struct WakeData {
   long long steps = 0;     // Release steps taken.
   long long nonfinite_nodes = 0;  // Node updates rejected as non-finite.
   long long cut_segments = 0;     // Segments cut for over-stretching.
+  long long convection_steps = 0; // Heun steps taken (the multirate clock).
   Eigen::Matrix3Xd nodes;         // Marker positions, ring per filament (m).
   Eigen::VectorXd birth_gamma;    // Bound circulation when the node was released (per node slot).
   Eigen::VectorXd age;            // Age of each node (s).
@@ -39,6 +40,9 @@ struct WakeData {
   std::vector<double> omega;        // Rotor speed per rotor (rad/s).
   std::vector<AircraftPose> poses;  // Aircraft poses at the end of the last step.
   WakeEnvironment env;              // Environment of the last step.
+  // Multirate (WakeParams::multirate_steps > 1): per node slot, the velocity
+  // of its last evaluated convection step (mean of predictor and corrector, m/s).
+  Eigen::Matrix3Xd held_vel;
 
   // Scratch of a step (its contents do not carry over to the next step).
   Eigen::Matrix3Xd vel;       // Velocity at the nodes.

@@ -106,6 +106,31 @@ struct WakeParams {
   // K > 1 segments of exactly zero circulation (cut, silenced) are also left
   // out of every segment set (they induce nothing).
   int release_steps_per_convection_step = 1;
+  // Coarser far wake (0: off, the default). Beyond coarse2_turns of age the
+  // filament is represented by every second marker, beyond coarse4_turns by
+  // every fourth (and always by its oldest marker): consecutive segments
+  // between two kept markers act as one straight segment carrying their
+  // arc-length mean circulation and core radius (so that the integral of
+  // circulation along the filament is conserved), and only the kept markers
+  // are evaluated, the others moving with the velocity interpolated
+  // linearly along the filament between their kept neighbours. Which
+  // markers are kept is fixed by their release step (every second or fourth
+  // release step), so a marker keeps its role as it ages. Every marker is
+  // still stored, stepped, aged, decayed and cut as in the full wake; the
+  // segment sets (self-induction and BuildWakeSegments) hold the merged
+  // segments. Each is 0 or in [1 step, turns]; coarse4_turns >= coarse2_turns
+  // when both are set (coarse4 alone coarsens 4:1 from there).
+  double coarse2_turns = 0.0;
+  double coarse4_turns = 0.0;
+  // Multirate old wake (frame steps only, release_steps_per_convection_step
+  // > 1; 1: off, the default). The markers older than multirate_turns are
+  // evaluated only every multirate_steps-th convection step; in the steps
+  // between they move with the velocity of their last evaluated step (the
+  // mean of its predictor and corrector), while the younger markers are
+  // evaluated every step in the wake of all segments at their current
+  // positions. In [1, 16]; multirate_turns in [0, turns].
+  int multirate_steps = 1;
+  double multirate_turns = 0.0;
 };
 
 // The pose and motion of one aircraft (site frame).
@@ -169,6 +194,14 @@ class WakeModel {
   int segments_per_filament() const { return segments_per_filament_; }
   // Returns the number of wake segments (without images) when fully grown.
   int max_segments() const { return filament_count() * segments_per_filament_; }
+  // Returns the first node index (age in release steps) kept at every second
+  // / every fourth release step (WakeParams::coarse2_turns / coarse4_turns;
+  // larger than any node when off).
+  int coarse2_node() const { return coarse2_node_; }
+  int coarse4_node() const { return coarse4_node_; }
+  // Returns the first node index evaluated only every multirate_steps-th
+  // convection step (larger than any node when off).
+  int multirate_node() const { return multirate_node_; }
 
   // One rotor of the model, with derived constants.
   struct Rotor {
@@ -194,6 +227,9 @@ class WakeModel {
   std::vector<Rotor> rotors_;
   std::vector<Filament> filaments_;
   int segments_per_filament_ = 0;
+  int coarse2_node_ = 0;
+  int coarse4_node_ = 0;
+  int multirate_node_ = 0;
   double time_step_s_ = 0.0;
 };
 

@@ -1,0 +1,289 @@
+// Tests of the coarser far wake (WakeParams::coarse2_turns, coarse4_turns):
+// the merged segments conserve the circulation along every filament, the
+// coarse wake evaluates fewer markers against fewer sources, and its
+// time-mean outwash stays within the sampling scatter of the full wake's.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "rw/core/multipole.h"
+#include "rw/core/wake.h"
+#include "support/test_parallel.h"
+#include "support/uh60a.h"
+#include "support/uh60a_wake.h"
+
+namespace rw::core {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kFrame = 1.0 / 17.19;  // UH-60A blade passage (s).
+constexpr double kR = test::kUh60aRadius;
+
+// Counts what a wake step asks of its evaluator: targets and sources summed
+// over the calls.
+class CountingEvaluator final : public InducedVelocityEvaluator {
+ public:
+  explicit CountingEvaluator(InducedVelocityEvaluator* inner) : inner_(inner) {}
+  void Evaluate(const SegmentSet& sources, CoreModel model,
+                const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                Eigen::Ref<Eigen::Matrix3Xd> velocities) override {
+    inner_->Evaluate(sources, model, targets, velocities);
+    targets_ += targets.cols();
+    sources_ += sources.size();
+  }
+  long long targets() const { return targets_; }
+  long long sources() const { return sources_; }
+
+ private:
+  InducedVelocityEvaluator* inner_;
+  long long targets_ = 0, sources_ = 0;
+};
+
+// The real-time wake (one convection step per 17.2 Hz frame, 18 deg steps)
+// of the UH-60A hovering with its hub at 7.62 m, to 4 R.
+WakeParams RealtimeParams() {
+  WakeParams p;
+  p.release_steps_per_convection_step = 5;
+  p.turns = TurnsToReach(test::Uh60a().rotors[0], p, 7.62, test::Uh60aVh(), 4.0 * kR);
+  return p;
+}
+
+// Returns the age (turns) at which TurnsToReach expects that wake to reach
+// radii x R: how the site's policy places its levers (SiteWakePolicy).
+double AgeAt(double radii) {
+  const WakeParams p = RealtimeParams();
+  return TurnsToReach(test::Uh60a().rotors[0], p, 7.62, test::Uh60aVh(), radii * kR) -
+         p.fade_turns - 1.0;
+}
+
+// The site's default levers (physics/include/rw/physics/site.h, SiteWakePolicy).
+constexpr double kCoarse2Radii = 2.5;
+constexpr double kCoarse4Radii = 4.0;
+
+// Time mean of a sampled series and its standard error from block means
+// (blocks longer than the wake's correlation time).
+struct SeriesStats {
+  double mean = 0.0;
+  double standard_error = 0.0;
+};
+
+SeriesStats Stats(const std::vector<double>& x, int block) {
+  SeriesStats s;
+  const int nb = static_cast<int>(x.size()) / block;
+  std::vector<double> means;
+  for (int b = 0; b < nb; ++b) {
+    double acc = 0.0;
+    for (int i = 0; i < block; ++i) acc += x[b * block + i];
+    means.push_back(acc / block);
+  }
+  for (double v : means) s.mean += v / nb;
+  double var = 0.0;
+  for (double v : means) var += (v - s.mean) * (v - s.mean);
+  s.standard_error = std::sqrt(var / std::max(1, nb - 1) / nb);
+  return s;
+}
+
+MultipoleEvaluator Evaluator() {
+  MultipoleOptions mo;
+  mo.relative_error = 1e-3;  // The site's real-time accuracy (config/rotorwashd.yaml).
+  mo.parallel_for = test::ThreadedFor(2);
+  return MultipoleEvaluator(mo);
+}
+
+TEST(WakeCoarseTest, MergedSegmentsConserveCirculationAlongEveryFilament) {
+  // A grown ground-effect wake, coarsened 2:1 beyond 3 turns and 4:1 beyond
+  // 8: every merged segment joins two markers of one filament, carries the
+  // arc-length mean circulation of the segments it replaces (so the
+  // integral of circulation along each filament is that of the full wake,
+  // to rounding), and every segment of nonzero circulation belongs to
+  // exactly one merged segment.
+  WakeParams p = RealtimeParams();
+  p.coarse2_turns = 3.0;
+  p.coarse4_turns = 8.0;
+  test::WakeRun run = test::MakeUh60aRun(p, 7.62);
+  MultipoleEvaluator mev = Evaluator();
+  for (int f = 0; f * kFrame < 5.0; ++f) StepWake(*run.model, run.inputs, *run.state, mev, kFrame);
+  const WakeModel& m = *run.model;
+  const WakeState& s = *run.state;
+  const int live = s.live_segments_per_filament();
+  ASSERT_GT(live, m.coarse4_node() + 40);
+
+  std::map<std::array<double, 3>, std::pair<int, int>> node_of;  // Exact position -> (f, k).
+  for (int f = 0; f < m.filament_count(); ++f)
+    for (int k = 0; k <= live; ++k) {
+      const Eigen::Vector3d x = s.Node(f, k);
+      node_of[{x.x(), x.y(), x.z()}] = {f, k};
+    }
+  SegmentSet coarse;
+  BuildWakeSegments(m, s, &coarse);
+  // The frame-step wake leaves out segments of zero circulation; with the
+  // ground plane each segment is followed by its image.
+  std::vector<std::vector<int>> covered(m.filament_count(), std::vector<int>(live, 0));
+  std::vector<double> integral_coarse(m.filament_count(), 0.0);
+  int merged_by_2 = 0, merged_by_4 = 0;
+  for (int j = 0; j < coarse.size(); j += 2) {
+    const Eigen::Vector3d a = coarse.a.col(j), b = coarse.b.col(j);
+    const auto ia = node_of.find({a.x(), a.y(), a.z()});
+    const auto ib = node_of.find({b.x(), b.y(), b.z()});
+    ASSERT_NE(ia, node_of.end()) << "segment " << j << " starts off every marker";
+    ASSERT_NE(ib, node_of.end()) << "segment " << j << " ends off every marker";
+    const auto [f, ka] = ia->second;
+    const int kb = ib->second.second;
+    ASSERT_EQ(ib->second.first, f);
+    ASSERT_GT(kb, ka);
+    // Young segments pass unchanged; at most 4 merged, 5 where 2:1 meets 4:1.
+    if (kb <= m.coarse2_node()) {
+      EXPECT_EQ(kb - ka, 1) << "k = " << ka;
+    }
+    EXPECT_LE(kb - ka, 5);
+    if (kb - ka == 2) ++merged_by_2;
+    if (kb - ka == 4) ++merged_by_4;
+    double gl = 0.0, l = 0.0, gmin = 1e300, gmax = -1e300;
+    for (int k = ka; k < kb; ++k) {
+      double g, rc;
+      WakeSegmentProperties(m, s, f, k, &g, &rc);
+      const double lk = (s.Node(f, k + 1) - s.Node(f, k)).norm();
+      gl += g * lk;
+      l += lk;
+      gmin = std::min(gmin, g);
+      gmax = std::max(gmax, g);
+      ++covered[f][k];
+    }
+    const double gm = coarse.gamma[j];
+    // Rounding of a sum of <= 5 terms: 1e-12 relative.
+    EXPECT_NEAR(gm * l, gl, 1e-12 * std::abs(gl) + 1e-15) << "filament " << f << ", k = " << ka;
+    EXPECT_GE(gm, gmin - 1e-12 * std::abs(gmin));
+    EXPECT_LE(gm, gmax + 1e-12 * std::abs(gmax));
+    EXPECT_EQ(coarse.gamma[j + 1], -gm);  // The image.
+    integral_coarse[f] += gm * l;
+  }
+  EXPECT_GT(merged_by_2, 0);
+  EXPECT_GT(merged_by_4, 0);
+  for (int f = 0; f < m.filament_count(); ++f) {
+    double integral = 0.0, scale = 0.0;
+    for (int k = 0; k < live; ++k) {
+      double g, rc;
+      WakeSegmentProperties(m, s, f, k, &g, &rc);
+      const double lk = (s.Node(f, k + 1) - s.Node(f, k)).norm();
+      integral += g * lk;
+      scale += std::abs(g) * lk;
+      // A segment of circulation is in exactly one merged segment; one of
+      // zero circulation is in none only if all it was merged with are zero.
+      if (g != 0.0) {
+        EXPECT_EQ(covered[f][k], 1) << "filament " << f << ", k = " << k;
+      }
+      EXPECT_LE(covered[f][k], 1);
+    }
+    EXPECT_NEAR(integral_coarse[f], integral, 1e-12 * scale) << "filament " << f;
+  }
+}
+
+TEST(WakeCoarseTest, CoarseWakeKeepsTheOutwashAndCostsLess) {
+  // The time-mean outwash of the ground-effect wake (UH-60A, hub 7.62 m,
+  // one convection step per frame, wake to 4 R), coarsened as the site's
+  // policy does, against the full wake: 4 s means after 8 s of growth, the
+  // largest azimuthal mean over 5 heights at each radius.
+  struct Ige {
+    std::vector<double> radii_r{1.5, 2.0, 2.5, 3.0, 3.5};
+    std::vector<double> heights{0.25, 0.5, 1.0, 1.5, 2.5};
+    std::vector<std::vector<double>> series;  // [radius][frame].
+    long long targets = 0, sources = 0;       // Evaluated in the last 4 s.
+    long long nonfinite = 0;
+  };
+  auto run_ige = [](const WakeParams& p) {
+    Ige o;
+    test::WakeRun run = test::MakeUh60aRun(p, 7.62);
+    MultipoleEvaluator mev = Evaluator();
+    CountingEvaluator ev(&mev);
+    MultipoleOptions fo;
+    fo.relative_error = 1e-4;
+    fo.parallel_for = test::ThreadedFor(2);
+    MultipoleEvaluator field(fo);
+    WakeFlowField flow(*run.model, *run.state, field);
+    constexpr int kAz = 8;
+    const int nr = static_cast<int>(o.radii_r.size()), nz = static_cast<int>(o.heights.size());
+    Eigen::Matrix3Xd q(3, nr * nz * kAz), u(3, nr * nz * kAz);
+    int c = 0;
+    for (double rr : o.radii_r)
+      for (double z : o.heights)
+        for (int a = 0; a < kAz; ++a) {
+          const double t = 2.0 * kPi * (a + 0.5) / kAz;
+          q.col(c++) << rr * kR * std::cos(t), rr * kR * std::sin(t), z;
+        }
+    o.series.assign(nr, {});
+    long long t0 = 0, s0 = 0;
+    for (int f = 0; f * kFrame < 12.0; ++f) {
+      if (f * kFrame < 8.0) {
+        t0 = ev.targets();
+        s0 = ev.sources();
+      }
+      StepWake(*run.model, run.inputs, *run.state, ev, kFrame);
+      if (f * kFrame < 8.0) continue;
+      flow.Refresh();
+      flow.Velocity(q, u);
+      for (int ir = 0; ir < nr; ++ir) {
+        double best = -1e300;
+        for (int iz = 0; iz < nz; ++iz) {
+          double acc = 0.0;
+          for (int a = 0; a < kAz; ++a) {
+            const int j = (ir * nz + iz) * kAz + a;
+            acc += u.col(j).head<2>().dot(q.col(j).head<2>().normalized());
+          }
+          best = std::max(best, acc / kAz);
+        }
+        o.series[ir].push_back(best);
+      }
+    }
+    o.targets = ev.targets() - t0;
+    o.sources = ev.sources() - s0;
+    o.nonfinite = run.state->nonfinite_nodes();
+    return o;
+  };
+  const WakeParams full_params = RealtimeParams();
+  WakeParams coarse_params = full_params;
+  // The site's defaults (SiteWakePolicy): 2:1 from 2.5 R, 4:1 from 4 R
+  // (when within this wake).
+  coarse_params.coarse2_turns = AgeAt(kCoarse2Radii);
+  coarse_params.coarse4_turns = AgeAt(kCoarse4Radii) < full_params.turns ? AgeAt(kCoarse4Radii) : 0.0;
+  const Ige full = run_ige(full_params);
+  const Ige coarse = run_ige(coarse_params);
+  const double vh = test::Uh60aVh();
+  std::printf("turns %.1f, coarse 2:1 from %.1f, 4:1 from %.1f turns\n", full_params.turns,
+              coarse_params.coarse2_turns, coarse_params.coarse4_turns);
+  for (std::size_t ir = 0; ir < full.radii_r.size(); ++ir) {
+    // 8 blocks of 8 frames (0.47 s, several wall-jet vortex passages).
+    const SeriesStats a = Stats(full.series[ir], 8), b = Stats(coarse.series[ir], 8);
+    std::printf("r/R %.1f: max mean outwash full %.3f +- %.3f, coarse %.3f +- %.3f v_h\n",
+                full.radii_r[ir], a.mean / vh, a.standard_error / vh, b.mean / vh,
+                b.standard_error / vh);
+    // The wake's own discretization uncertainty of the mean outwash (18 vs
+    // 30 deg azimuth steps differ by < 3 % out to 3.25 R; the frame step
+    // against the fine step by 3 % out to 30 m, core/README.md) plus 3.5
+    // combined standard errors (Student t, 7 degrees of freedom, 99 %).
+    const double tol = 3.5 * std::hypot(a.standard_error, b.standard_error) + 0.03 * a.mean;
+    EXPECT_NEAR(b.mean, a.mean, tol) << "r/R = " << full.radii_r[ir];
+  }
+  // The cost the coarsening saves over the last 4 s, in evaluated markers
+  // (the multipole's work grows with them) and source segments: measured
+  // 0.674 and 0.675 of the full wake's (deterministic counts; a 32-turn
+  // wake, coarsened 2:1 from 11.9 turns and 4:1 from 29.9); bounded so that
+  // a lever that stopped acting fails.
+  const double targets = static_cast<double>(coarse.targets) / static_cast<double>(full.targets);
+  const double sources = static_cast<double>(coarse.sources) / static_cast<double>(full.sources);
+  std::printf("evaluated markers %lld vs %lld (%.3f), sources %lld vs %lld (%.3f)\n", coarse.targets,
+              full.targets, targets, coarse.sources, full.sources, sources);
+  EXPECT_LT(targets, 0.75);
+  EXPECT_LT(sources, 0.8);
+  EXPECT_EQ(full.nonfinite, 0);
+  EXPECT_EQ(coarse.nonfinite, 0);
+}
+
+}  // namespace
+}  // namespace rw::core
