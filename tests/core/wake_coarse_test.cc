@@ -56,14 +56,16 @@ WakeParams RealtimeParams() {
 }
 
 // Returns the age (turns) at which TurnsToReach expects that wake to reach
-// radii x R: how the site's policy places its levers (SiteWakePolicy).
+// radii x R (the estimate without its fade and settling turns), where the
+// levers below start.
 double AgeAt(double radii) {
   const WakeParams p = RealtimeParams();
   return TurnsToReach(test::Uh60a().rotors[0], p, 7.62, test::Uh60aVh(), radii * kR) -
          p.fade_turns - 1.0;
 }
 
-// The site's default levers (physics/include/rw/physics/site.h, SiteWakePolicy).
+// The coarsening measured in core/README.md ("the levers measured"): 2:1
+// from the age of 2.5 R, 4:1 from that of 4 R.
 constexpr double kCoarse2Radii = 2.5;
 constexpr double kCoarse4Radii = 4.0;
 
@@ -187,9 +189,11 @@ TEST(WakeCoarseTest, MergedSegmentsConserveCirculationAlongEveryFilament) {
 
 TEST(WakeCoarseTest, CoarseWakeKeepsTheOutwashAndCostsLess) {
   // The time-mean outwash of the ground-effect wake (UH-60A, hub 7.62 m,
-  // one convection step per frame, wake to 4 R), coarsened as the site's
-  // policy does, against the full wake: 4 s means after 8 s of growth, the
-  // largest azimuthal mean over 5 heights at each radius.
+  // one convection step per frame, wake to 4 R), coarsened 2:1 from 2.5 R
+  // and 4:1 from 4 R, against the full wake: 4 s means after 8 s of growth,
+  // the largest azimuthal mean over 5 heights at each radius. (At 15 ft the
+  // same coarsening lowers the outwash at 4-5 R by ~20 %, so the site does
+  // not use it: core/README.md.)
   struct Ige {
     std::vector<double> radii_r{1.5, 2.0, 2.5, 3.0, 3.5};
     std::vector<double> heights{0.25, 0.5, 1.0, 1.5, 2.5};
@@ -248,8 +252,7 @@ TEST(WakeCoarseTest, CoarseWakeKeepsTheOutwashAndCostsLess) {
   };
   const WakeParams full_params = RealtimeParams();
   WakeParams coarse_params = full_params;
-  // The site's defaults (SiteWakePolicy): 2:1 from 2.5 R, 4:1 from 4 R
-  // (when within this wake).
+  // 2:1 from 2.5 R, 4:1 from 4 R (when within this wake).
   coarse_params.coarse2_turns = AgeAt(kCoarse2Radii);
   coarse_params.coarse4_turns = AgeAt(kCoarse4Radii) < full_params.turns ? AgeAt(kCoarse4Radii) : 0.0;
   const Ige full = run_ige(full_params);
@@ -283,6 +286,71 @@ TEST(WakeCoarseTest, CoarseWakeKeepsTheOutwashAndCostsLess) {
   EXPECT_LT(sources, 0.8);
   EXPECT_EQ(full.nonfinite, 0);
   EXPECT_EQ(coarse.nonfinite, 0);
+}
+
+TEST(WakeCoarseTest, MultirateHoldsTheOldWakeBetweenEvaluations) {
+  // Multirate (multirate_steps 2 from 3 turns): every second convection
+  // step evaluates only the young markers, and an old marker then moves by
+  // exactly the displacement of its last evaluated step (its held velocity
+  // x the step); on the steps in between everything is evaluated again.
+  WakeParams p = RealtimeParams();
+  p.turns = 10.0;
+  p.multirate_steps = 2;
+  p.multirate_turns = 3.0;
+  test::WakeRun run = test::MakeUh60aRun(p, 7.62);
+  MultipoleEvaluator mev = Evaluator();
+  CountingEvaluator ev(&mev);
+  for (int f = 0; f * kFrame < 3.0; ++f) StepWake(*run.model, run.inputs, *run.state, ev, kFrame);
+  const WakeModel& m = *run.model;
+  const WakeState& s = *run.state;
+  const int nf = m.filament_count();
+  // Displacement over the last step of each marker, keyed by filament and
+  // release step.
+  std::map<std::pair<int, long long>, Eigen::Vector3d> last;
+  int held_steps = 0, evaluated_steps = 0;
+  long long full_targets = 0;
+  for (int frame = 0; frame < 8; ++frame) {
+    const int live0 = s.live_segments_per_filament();
+    const long long steps0 = s.steps();
+    std::vector<Eigen::Vector3d> before;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k <= live0; ++k) before.push_back(s.Node(f, k));
+    const long long t0 = ev.targets();
+    StepWake(m, run.inputs, *run.state, ev, kFrame);
+    const long long targets = ev.targets() - t0;
+    const int mr = static_cast<int>(s.steps() - steps0);
+    ASSERT_EQ(s.live_segments_per_filament(), live0);  // Fully grown.
+    full_targets = std::max(full_targets, targets);
+    const bool held = targets < full_targets;
+    double max_change = 0.0;
+    int compared = 0;
+    for (int f = 0; f < nf; ++f)
+      // Old markers (from the multirate node on, with margin), none at the
+      // oldest end (dropped) and none held down at the plane.
+      for (int k = m.multirate_node() + 5; k + mr <= live0 - 5; ++k) {
+        const Eigen::Vector3d x0 = before[f * (live0 + 1) + k], x1 = s.Node(f, k + mr);
+        const std::pair<int, long long> key{f, steps0 - k};
+        const Eigen::Vector3d d = x1 - x0;
+        const auto it = last.find(key);
+        if (it != last.end() && x0.z() > 0.2 && x1.z() > 0.2) {
+          max_change = std::max(max_change, (d - it->second).norm());
+          ++compared;
+        }
+        last[key] = d;
+      }
+    if (compared == 0) continue;
+    if (held) {
+      ++held_steps;
+      // Rounding of x + H v: 1e-9 m.
+      EXPECT_LT(max_change, 1e-9) << "frame " << frame;
+    } else {
+      ++evaluated_steps;
+      // Re-evaluated: the old wake's velocity has moved (by mm at least).
+      EXPECT_GT(max_change, 1e-4) << "frame " << frame;
+    }
+  }
+  EXPECT_GE(held_steps, 3);
+  EXPECT_GE(evaluated_steps, 3);
 }
 
 }  // namespace
