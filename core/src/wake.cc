@@ -79,17 +79,17 @@ Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> a
   if (!(params.release_steps_per_convection_step >= 1 &&
         params.release_steps_per_convection_step <= 64))
     return fail("wake model: release_steps_per_convection_step must be in [1, 64]");
-  if (!(params.coarse2_turns >= 0.0 && params.coarse2_turns <= params.turns))
-    return fail("wake model: coarse2_turns must be in [0, turns] (0: off)");
-  if (!(params.coarse4_turns >= 0.0 && params.coarse4_turns <= params.turns))
-    return fail("wake model: coarse4_turns must be in [0, turns] (0: off)");
+  if (!(params.coarse2_turns >= 0.0 && params.coarse2_turns <= 400.0))
+    return fail("wake model: coarse2_turns must be in [0, 400] (0: off; beyond turns: inactive)");
+  if (!(params.coarse4_turns >= 0.0 && params.coarse4_turns <= 400.0))
+    return fail("wake model: coarse4_turns must be in [0, 400] (0: off; beyond turns: inactive)");
   if (params.coarse2_turns > 0.0 && params.coarse4_turns > 0.0 &&
       params.coarse4_turns < params.coarse2_turns)
     return fail("wake model: coarse4_turns must be >= coarse2_turns when both are set");
   if (!(params.multirate_steps >= 1 && params.multirate_steps <= 16))
     return fail("wake model: multirate_steps must be in [1, 16] (1: off)");
-  if (!(params.multirate_turns >= 0.0 && params.multirate_turns <= params.turns))
-    return fail("wake model: multirate_turns must be in [0, turns]");
+  if (!(params.multirate_turns >= 0.0 && params.multirate_turns <= 400.0))
+    return fail("wake model: multirate_turns must be in [0, 400] (beyond turns: inactive)");
 
   std::unique_ptr<WakeModel> m(new WakeModel());
   m->aircraft_ = std::move(aircraft);
@@ -129,12 +129,13 @@ Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> a
   // blade); off: beyond the oldest node.
   const int never = m->segments_per_filament_ + 1;
   auto first_node = [&](double turns) {
-    return turns > 0.0 ? std::max(1, static_cast<int>(std::lround(turns * steps_per_turn))) : never;
+    return turns > 0.0 ? std::clamp(static_cast<int>(std::lround(turns * steps_per_turn)), 1, never)
+                       : never;
   };
   m->coarse2_node_ = first_node(params.coarse2_turns);
   m->coarse4_node_ = first_node(params.coarse4_turns);
   m->multirate_node_ = params.multirate_steps > 1 && params.release_steps_per_convection_step > 1
-                           ? std::max(1, static_cast<int>(std::lround(params.multirate_turns * steps_per_turn)))
+                           ? std::clamp(static_cast<int>(std::lround(params.multirate_turns * steps_per_turn)), 1, never)
                            : never;
   return m;
 }

@@ -118,8 +118,8 @@ struct WakeParams {
   // release step), so a marker keeps its role as it ages. Every marker is
   // still stored, stepped, aged, decayed and cut as in the full wake; the
   // segment sets (self-induction and BuildWakeSegments) hold the merged
-  // segments. Each is 0 or in [1 step, turns]; coarse4_turns >= coarse2_turns
-  // when both are set (coarse4 alone coarsens 4:1 from there).
+  // segments. Each in [0, 400] (beyond `turns`: inactive); coarse4_turns >=
+  // coarse2_turns when both are set (coarse4 alone coarsens 4:1 from there).
   double coarse2_turns = 0.0;
   double coarse4_turns = 0.0;
   // Multirate old wake (frame steps only, release_steps_per_convection_step
@@ -128,7 +128,7 @@ struct WakeParams {
   // between they move with the velocity of their last evaluated step (the
   // mean of its predictor and corrector), while the younger markers are
   // evaluated every step in the wake of all segments at their current
-  // positions. In [1, 16]; multirate_turns in [0, turns].
+  // positions. In [1, 16]; multirate_turns in [0, 400] (beyond turns: inactive).
   int multirate_steps = 1;
   double multirate_turns = 0.0;
 };
