@@ -28,11 +28,12 @@ using test::RelativeL2;
 const double kFar[] = {1e3, 1e6, 1e9, 1e12, 1e15, 1e20, 1e100, 1e300};
 
 // Compact sources like a piece of wake: 600 random segments in a 20 m box,
-// lengths up to 2 m, circulation in [-20, 20] m^2/s, cores 0.02 .. 0.2 m.
-SegmentSet CompactSegments(std::mt19937_64& rng, int n = 600) {
+// lengths up to 2 m, circulation in [-20, 20] m^2/s, cores 0.02 .. 0.2 m;
+// n of them, with room for `room` more (SegmentSet::Push requires it).
+SegmentSet CompactSegments(std::mt19937_64& rng, int n = 600, int room = 0) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   SegmentSet s;
-  s.Reserve(n);
+  s.Reserve(n + room);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d a(20 * u(rng), 20 * u(rng), 20 * u(rng));
     const Eigen::Vector3d d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
@@ -212,7 +213,7 @@ TEST(FmmOutliersTest, FarSourceDoesNotChangeTheOthers) {
   const int m = 800;
   const Eigen::Matrix3Xd compact = CompactPoints(rng, m);
   for (double r : kFar) {
-    SegmentSet s = CompactSegments(rng, 400);
+    SegmentSet s = CompactSegments(rng, 400, /*room=*/1);  // Room for the far segment.
     const Eigen::Vector3d a = FarPoint(rng, r);
     s.Push(a, a + Eigen::Vector3d(1.0, 0.5, 0.0), 30.0, 0.1);
     Eigen::Matrix3Xd ref(3, m);

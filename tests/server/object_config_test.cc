@@ -155,7 +155,7 @@ TEST(ObjectConfig, BadInputNamesObjectAndField) {
   // Out of range (validation).
   ExpectError(head + "  dimensions: [1, 1, 1]\n  restitution: 1.5\n", {"'box1'", "restitution", "[0, 1]"});
   ExpectError("- object_id: neg\n  shape: SPHERE\n  dimensions: [0.5, 0, 0]\n  mass_kg: -2\n  initial_position: [0, 0, 1]\n",
-              {"'neg'", "mass_kg", "> 0"});
+              {"'neg'", "mass_kg", "[0.001, 1e+06] kg", "got -2"});
   ExpectError(head + "  dimensions: [1, 0, 1]\n", {"'box1'", "dimensions[1]"});
   // Bad aero block.
   ExpectError(head + "  dimensions: [1, 1, 1]\n  aero: {k3: 1}\n", {"'box1'", "aero.k3: unknown field"});
