@@ -5,12 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <thread>
 
+#include "live_model.h"
 #include "recorder.h"
 #include "rw/server/dds_profile.h"
 #include "station_dds.h"
+#include "views.h"
 
 namespace rw::station {
 namespace {
@@ -23,7 +26,8 @@ constexpr int kExitBadInput = 2;
 
 const char* kWatchUsage =
     "usage: rotorwash-station watch [--record FILE|DIR] [--domain N] [--dds-profile FILE]\n"
-    "                               [--duration S] [--skip TOPIC[,TOPIC...]]\n";
+    "                               [--duration S] [--skip TOPIC[,TOPIC...]]\n"
+    "                               [--web PORT] [--web-bind ADDR]\n";
 
 int Bad(const std::string& message) {
   std::fprintf(stderr, "rotorwash-station watch: %s\n%s", message.c_str(), kWatchUsage);
@@ -54,6 +58,10 @@ int RunWatch(const std::vector<std::string>& args, const std::atomic<bool>* stop
   double duration = 0;
   std::vector<std::string> skip;
   std::set<std::string> seen;
+  // The web view only: watch prints its own plain lines.
+  ViewOptions views_options;
+  views_options.terminal = ViewOptions::Terminal::kNone;
+  bool web_bind_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
@@ -92,10 +100,22 @@ int RunWatch(const std::vector<std::string>& args, const std::atomic<bool>* stop
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
+    } else if (a == "--web") {
+      if (!value(&v)) return Bad("--web needs a port");
+      char* end = nullptr;
+      const long port = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || port < 0 || port > 65535) {
+        return Bad("--web: \"" + v + "\" is not a port (0..65535; 0: any free port)");
+      }
+      views_options.web_port = static_cast<int>(port);
+    } else if (a == "--web-bind") {
+      if (!value(&views_options.web_bind)) return Bad("--web-bind needs an address");
+      web_bind_given = true;
     } else {
       return Bad("unknown argument " + a);
     }
   }
+  if (web_bind_given && views_options.web_port < 0) return Bad("--web-bind needs --web PORT");
   const std::vector<std::string> topics = {
       "object_pose", "cable_state", "hazard_grid", "personnel_hazard", "wake_geometry",
       "flow_result", "server_status", "event", "aircraft_state", "object_spec",
@@ -111,12 +131,20 @@ int RunWatch(const std::vector<std::string>& args, const std::atomic<bool>* stop
     return kExitRuntime;
   }
   recorder.value()->SetMeta("command", "watch");
+  LiveModel live;
+  auto views = StartViews(&live, views_options);
+  if (!views.ok()) {
+    std::fprintf(stderr, "rotorwash-station watch: %s\n", views.message().c_str());
+    recorder.value()->WriteSummary(kExitRuntime, views.message());
+    return kExitRuntime;
+  }
   {
     StationDds::Options options;
     options.profile_path = profile;
     options.domain_id = domain;
     options.record_inputs = true;
     options.create_writers = false;
+    options.live = &live;
     auto dds = StationDds::Create(options, recorder.value().get());
     if (!dds.ok()) {
       std::fprintf(stderr, "rotorwash-station watch: %s\n", dds.message().c_str());
