@@ -6,7 +6,7 @@
 // Usage:
 //   rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
-//                     [--max-sim-time S] [--realtime]
+//                     [--max-sim-time S] [--realtime] [--plots DIR]
 //                     [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]
 //                     [--security FILE]
 //   rotorwash-station check SCRIPT.yaml
@@ -16,6 +16,8 @@
 //   --record        write DIR/<topic>.jsonl per topic, DIR/station.jsonl (the
 //                   player's steps) and DIR/summary.json (recorder.h); a path
 //                   ending in .sqlite or .db: one SQLite file (sqlite_recorder.h)
+//   --plots         after the run, draw the report's plots of the SQLite
+//                   recording into DIR (report.h)
 //   --max-sim-time  end the script at this sim time (s), e.g. to run a
 //                   scenario briefly in a test
 //   --realtime      play the script in realtime clock (no lockstep), e.g. a
@@ -67,7 +69,7 @@ constexpr int kExitBadInput = 2;
 const char* kUsage =
     "usage: rotorwash-station run SCRIPT.yaml [--record DIR|FILE.sqlite] [--domain N]\n"
     "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
-    "                         [--max-sim-time S] [--realtime]\n"
+    "                         [--max-sim-time S] [--realtime] [--plots DIR]\n"
     "                         [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]\n"
     "                         [--security FILE]\n"
     "       rotorwash-station check SCRIPT.yaml\n"
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
                                : rw::station::RunWatch(rest, &g_stop);
   }
   if (command != "run" && command != "check") return BadInput("unknown command \"" + command + "\"");
-  std::string script_path, record_dir, security, profile = rw::server::DefaultDdsProfilePath();
+  std::string script_path, record_dir, plots_dir, security, profile = rw::server::DefaultDdsProfilePath();
   uint32_t domain = 0;
   bool record_inputs = false;
   std::optional<double> max_sim_time;
@@ -137,6 +139,8 @@ int main(int argc, char** argv) {
     std::string v;
     if (a == "--record") {
       if (!value(&record_dir)) return BadInput("--record needs a directory");
+    } else if (a == "--plots") {
+      if (!value(&plots_dir)) return BadInput("--plots needs a directory");
     } else if (a == "--domain") {
       std::string error;
       if (!value(&v)) return BadInput("--domain needs a number");
@@ -188,7 +192,10 @@ int main(int argc, char** argv) {
     }
   }
   if (script_path.empty()) return BadInput("no script given");
-  if (command == "check" && (!record_dir.empty() || record_inputs || !skip.empty() || max_sim_time ||
+  if (!plots_dir.empty() && !rw::station::IsSqlitePath(record_dir)) {
+    return BadInput("--plots needs --record FILE.sqlite (the report reads the recording)");
+  }
+  if (command == "check" && (!plots_dir.empty() || !record_dir.empty() || record_inputs || !skip.empty() || max_sim_time ||
                              realtime || view_given || views_options.web_port >= 0 ||
                              web_bind_given || !security.empty())) {
     return BadInput("check takes only the script");
@@ -289,5 +296,10 @@ int main(int argc, char** argv) {
     views.value().reset();
   }
   recorder.value()->WriteSummary(exit_code, message);
+  if (!plots_dir.empty()) {
+    recorder.value().reset();  // Closes the recording before report reads it.
+    const int report = rw::station::RunReport({record_dir, "--plots", plots_dir});
+    if (exit_code == 0 && report != 0) exit_code = kExitRuntime;
+  }
   return exit_code;
 }
