@@ -2,6 +2,7 @@
 #include "world_impl.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace rw::physics {
@@ -67,6 +68,18 @@ core::Result<ObjectHandle> WorldImpl::Add(const ObjectSpec& spec) {
 }
 
 void WorldImpl::Destroy(Object& o) {
+  // What rested on it may lose its support: sleepers whose bounding boxes
+  // come within 1 cm of its geoms' are woken (the others do not touch it).
+  std::vector<std::array<dReal, 6>> boxes;
+  for (dGeomID g : o.geoms) {
+    std::array<dReal, 6> b;
+    dGeomGetAABB(g, b.data());
+    boxes.push_back(b);
+  }
+  o.asleep = false;
+  for (Object& other : objects_) {
+    if (other.live && other.asleep && &other != &o && TouchesBoxes(other, boxes, 0.01)) Wake(other);
+  }
   for (dJointID j : o.joints) dJointDestroy(j);
   for (dGeomID g : o.geoms) dGeomDestroy(g);
   for (dBodyID b : o.bodies) dBodyDestroy(b);
@@ -76,12 +89,7 @@ void WorldImpl::Destroy(Object& o) {
   o.bodies.clear();
   o.hook = nullptr;
   o.live = false;
-  o.asleep = false;
   o.generation = o.generation + 1 == 0 ? 1 : o.generation + 1;
-  // Whatever rested on it may have lost its support.
-  for (Object& other : objects_) {
-    if (other.live) Wake(other);
-  }
 }
 
 bool WorldImpl::Remove(ObjectHandle h) {

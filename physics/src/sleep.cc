@@ -39,6 +39,21 @@ bool WorldImpl::MaySleep(const Object& o) const {
   return true;
 }
 
+bool WorldImpl::TouchesBoxes(const Object& o, const std::vector<std::array<dReal, 6>>& boxes,
+                             double margin) const {
+  for (dGeomID g : o.geoms) {
+    dReal a[6];
+    dGeomGetAABB(g, a);
+    for (const auto& b : boxes) {
+      if (a[0] <= b[1] + margin && b[0] <= a[1] + margin && a[2] <= b[3] + margin &&
+          b[2] <= a[3] + margin && a[4] <= b[5] + margin && b[4] <= a[5] + margin) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void WorldImpl::Sleep(Object& o) {
   for (dBodyID b : o.bodies) {
     dBodySetLinearVel(b, 0, 0, 0);

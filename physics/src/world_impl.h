@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -198,6 +199,10 @@ class WorldImpl {
   bool MaySleep(const Object& o) const;
   void Sleep(Object& o);
   void Wake(Object& o);
+  // Returns true if a geom of o's axis-aligned bounding box comes within
+  // margin (m) of one of boxes (ODE AABB order: min x, max x, min y, ...).
+  bool TouchesBoxes(const Object& o, const std::vector<std::array<dReal, 6>>& boxes,
+                    double margin) const;
   void CheckSleeper(Object& o);
   // guards.cc
   void Guard(Object& o);

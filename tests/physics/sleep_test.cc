@@ -102,6 +102,21 @@ TEST(Sleep, RemovingTheSupportWakesWhatRestedOnIt) {
   EXPECT_NEAR(p.position.z(), 0.25, 0.01);  // Fell the 0.5 m onto the ground.
 }
 
+TEST(Sleep, RemovingAFarObjectLeavesASleeperAsleep) {
+  // The daemon removes and adds objects at run time: only sleepers near the
+  // removed object (bounding boxes within 1 cm) lose their sleep.
+  auto world = testing::MakeWorld();
+  testing::AddOrFail(*world, Cube("here", 0.25, 10.0));
+  ObjectSpec far = Cube("far", 0.25, 10.0);
+  far.initial_position = {5, 0, 0.25};
+  const ObjectHandle gone = testing::AddOrFail(*world, far);
+  core::UniformFlow still({0, 0, 0});
+  RunFor(world.get(), still, 1.5);
+  ASSERT_EQ(world->asleep_count(), 2);
+  ASSERT_TRUE(world->RemoveObject(gone));
+  EXPECT_EQ(world->asleep_count(), 1);
+}
+
 TEST(Sleep, ZeroFractionNeverSleeps) {
   WorldParams params;
   params.sleep_load_fraction = 0.0;

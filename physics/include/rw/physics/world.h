@@ -124,7 +124,8 @@ struct WorldParams {
   // bodies (force, or torque about its centre of mass) differs from the
   // load it fell asleep under by more than this fraction of the body's
   // weight (torque: times its reference length, a cable link's length), or
-  // an awake body touches it, or an object is removed. 0 disables sleeping.
+  // an awake body touches it, or an object within 1 cm of it (bounding
+  // boxes) is removed. 0 disables sleeping.
   // 0.01: a 1 % change of a resting body's load moves it by less than the
   // contact's compliance unless it was within 1 % of sliding or tipping.
   double sleep_load_fraction = 0.01;
