@@ -77,7 +77,7 @@ void WorldImpl::Wake(Object& o) {
 
 void WorldImpl::CheckSleeper(Object& o) {
   if (!o.asleep || !o.aero_ok) return;
-  std::vector<Wrench> now;
+  std::vector<Wrench>& now = load_scratch_;  // Kept: no allocation per frame.
   BodyLoads(o, &now);
   const double g = params_.gravity_m_s2;
   const double body_weight = o.spec.mass_kg * g / static_cast<double>(o.bodies.size());

@@ -171,6 +171,7 @@ class WorldImpl {
   Eigen::Matrix3Xd points_;  // Control points, site frame (m).
   Eigen::Matrix3Xd air_;     // Air velocity at them (m/s).
   int point_count_ = 0;
+  std::vector<Wrench> load_scratch_;  // CheckSleeper's loads of one object (sleep.cc).
 
  private:
   void BuildRigid(Object& o);                       // rigid_body.cc
