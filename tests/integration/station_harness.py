@@ -228,8 +228,31 @@ files:
         self.log("FAIL: " + msg)
         self.failures.append(msg)
 
+    # The first line of a report of each sanitizer (the sanitizer builds,
+    # tests/run_sanitizers.sh): a child's report fails the test even where
+    # the test does not look at that child's exit code (a process it kills).
+    SANITIZER_REPORTS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer",
+                         "runtime error: ", "WARNING: ThreadSanitizer")
+
+    def check_sanitizer_reports(self):
+        """Fails the test for each process whose stderr holds a sanitizer
+        report (none outside the sanitizer builds)."""
+        for name in sorted({p.rw_name for p in self.procs}):
+            try:
+                with open(self.path(name + ".err"), errors="replace") as f:
+                    text = f.read()
+            except OSError:
+                continue
+            for marker in self.SANITIZER_REPORTS:
+                at = text.find(marker)
+                if at >= 0:
+                    line = text[text.rfind("\n", 0, at) + 1:].split("\n", 1)[0]
+                    self.fail("%s: sanitizer report: %s" % (name, line))
+                    break
+
     def finish(self):
         self._kill_all()
+        self.check_sanitizer_reports()
         if self.failures:
             print("%s: %d failure(s):" % (self.name, len(self.failures)))
             for f in self.failures:
