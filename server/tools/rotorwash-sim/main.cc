@@ -377,7 +377,7 @@ int main(int argc, char** argv) {
     if (grid != nullptr) {
       const rw::core::HazardGridState& g = *rw::physics::HazardGrid(*state);
       for (int c = 0; c < grid->cell_count(); ++c) {
-        const double force = g.force_n[c];
+        const double force = static_cast<double>(g.force_n[c]);
         hazard_sum[c] += force;
         hazard_max[c] = std::max(hazard_max[c], force);
         hazard_max_index[c] = std::max<int>(hazard_max_index[c], g.index[c]);
