@@ -25,25 +25,35 @@ export RW_DDS_PROFILE="$top/config/dds/loopback.xml"
 failed=0
 summary=""
 
-# configure <dir> <sanitizers>
+# configure <dir> <sanitizers> [cmake arguments...]
 configure() {
-  local launcher=()
+  local dir=$1 san=$2 launcher=()
+  shift 2
   if command -v ccache >/dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   fi
-  cmake -S "$top" -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  mkdir -p "$dir"
+  cmake -S "$top" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang "${launcher[@]}" \
-    -DRW_SANITIZE="$2" -DRW_BUILD_BENCH=OFF -DRW_BUILD_TESTS=ON >"$1.configure.log" 2>&1 ||
-    { cat "$1.configure.log"; return 1; }
+    -DRW_SANITIZE="$san" -DRW_BUILD_BENCH=OFF -DRW_BUILD_TESTS=ON "$@" >"$dir/configure.log" 2>&1 ||
+    { cat "$dir/configure.log"; return 1; }
 }
 
+# Extra cmake arguments of each pass.
+asan_cmake=()
+# -O1 (the level TSan's documentation suggests): shorter compiles than -O3
+# for tests that check synchronization, not speed.
+tsan_cmake=("-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG")
+
 # pass <name> <dir> <sanitizers> <ninja targets ("" = all)> <ctest args...>
+# (cmake arguments: the array <name>_cmake)
 pass() {
   local name=$1 dir=$2 san=$3 targets=$4
   shift 4
+  local -n cmake_args="${name}_cmake"
   local t0 t1 t2 rc_build=0 rc_test=0
   t0=$(date +%s)
-  configure "$dir" "$san"
+  configure "$dir" "$san" "${cmake_args[@]}"
   # shellcheck disable=SC2086
   nice -n 10 ninja -C "$dir" -j"$jobs" $targets || rc_build=$?
   t1=$(date +%s)
