@@ -20,6 +20,14 @@ if(RW_SANITIZE)
   endif()
   add_compile_options(-fsanitize=${RW_SANITIZE} -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${RW_SANITIZE})
+  if("thread" IN_LIST rw_sanitizers)
+    # The pthread_mutex_clocklock that clang 14's TSan does not intercept
+    # (tests/sanitize/tsan_clocklock.cc says why), in every target made
+    # after this point; exported so that libfastrtps's calls bind to it.
+    add_library(rw_tsan_clocklock OBJECT ${PROJECT_SOURCE_DIR}/tests/sanitize/tsan_clocklock.cc)
+    link_libraries(rw_tsan_clocklock)
+    add_link_options(-Wl,--export-dynamic-symbol=pthread_mutex_clocklock)
+  endif()
   if("undefined" IN_LIST rw_sanitizers)
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
