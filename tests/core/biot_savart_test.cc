@@ -200,17 +200,17 @@ Eigen::Vector3d SegmentVelocityLong(const Eigen::Vector3d& a, const Eigen::Vecto
                                     double gamma, double rc, CoreModel model,
                                     const Eigen::Vector3d& p) {
   using L = long double;
-  const L r1[3] = {L(p.x()) - a.x(), L(p.y()) - a.y(), L(p.z()) - a.z()};
-  const L r2[3] = {L(p.x()) - b.x(), L(p.y()) - b.y(), L(p.z()) - b.z()};
+  const L r1[3] = {L(p.x()) - L(a.x()), L(p.y()) - L(a.y()), L(p.z()) - L(a.z())};
+  const L r2[3] = {L(p.x()) - L(b.x()), L(p.y()) - L(b.y()), L(p.z()) - L(b.z())};
   const L c[3] = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2],
                   r1[0] * r2[1] - r1[1] * r2[0]};
   const L n1 = std::sqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]);
   const L n2 = std::sqrt(r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]);
   const L dot = r1[0] * r2[0] + r1[1] * r2[1] + r1[2] * r2[2];
-  const L l2 = std::pow(L(b.x()) - a.x(), 2) + std::pow(L(b.y()) - a.y(), 2) +
-               std::pow(L(b.z()) - a.z(), 2);
+  const L l2 = std::pow(L(b.x()) - L(a.x()), 2) + std::pow(L(b.y()) - L(a.y()), 2) +
+               std::pow(L(b.z()) - L(a.z()), 2);
   const L c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-  const L h2 = c2 / l2, rc2 = L(rc) * rc;
+  const L h2 = c2 / l2, rc2 = L(rc) * L(rc);
   L f = 1;
   if (model == CoreModel::kVatistas2) f = h2 / std::sqrt(rc2 * rc2 + h2 * h2);
   if (model == CoreModel::kScully) f = h2 / (rc2 + h2);
