@@ -24,8 +24,8 @@ Eigen::Vector3d Reference(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
   using LD = long double;
   LD r1[3], l[3], r2[3];
   for (int c = 0; c < 3; ++c) {
-    r1[c] = static_cast<LD>(x[c]) - a[c];
-    l[c] = static_cast<LD>(b[c]) - a[c];
+    r1[c] = static_cast<LD>(x[c]) - static_cast<LD>(a[c]);
+    l[c] = static_cast<LD>(b[c]) - static_cast<LD>(a[c]);
     r2[c] = r1[c] - l[c];
   }
   const LD cr[3] = {l[1] * r1[2] - l[2] * r1[1], l[2] * r1[0] - l[0] * r1[2],
@@ -36,7 +36,7 @@ Eigen::Vector3d Reference(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
   const LD n2 = std::sqrt(r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]);
   const LD dot = r1[0] * r2[0] + r1[1] * r2[1] + r1[2] * r2[2];
   const LD den = dot >= 0 ? n1 * n2 * (n1 * n2 + dot) : n1 * n2 * c2 / (n1 * n2 - dot);
-  const LD h2 = c2 / l2, rc2 = static_cast<LD>(rc) * rc;
+  const LD h2 = c2 / l2, rc2 = static_cast<LD>(rc) * static_cast<LD>(rc);
   LD f = 1;
   switch (model) {
     case CoreModel::kVatistas2: f = h2 / std::sqrt(h2 * h2 + rc2 * rc2); break;
@@ -44,7 +44,7 @@ Eigen::Vector3d Reference(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
     case CoreModel::kLambOseen: f = -std::expm1(-static_cast<LD>(kOseenAlpha) * h2 / rc2); break;
     case CoreModel::kSingular: break;
   }
-  const LD k = gamma / (4 * 3.14159265358979323846264338L) * (n1 + n2) / den * f;
+  const LD k = static_cast<LD>(gamma) / (4 * 3.14159265358979323846264338L) * (n1 + n2) / den * f;
   return Eigen::Vector3d(static_cast<double>(k * cr[0]), static_cast<double>(k * cr[1]),
                          static_cast<double>(k * cr[2]));
 }

@@ -81,7 +81,7 @@ Eigen::Vector3d ReferenceVelocity(const SegmentSet& s, const Eigen::Vector3d& x)
     const LD dot = r1[0] * r2[0] + r1[1] * r2[1] + r1[2] * r2[2];
     if (c2 <= 0 || l2 <= 0) continue;
     const LD den = dot >= 0 ? n1 * n2 * (n1 * n2 + dot) : n1 * n2 * c2 / (n1 * n2 - dot);
-    const LD h2 = c2 / l2, rc = s.core_radius[i];
+    const LD h2 = c2 / l2, rc = static_cast<LD>(s.core_radius[i]);
     const LD f = h2 / std::sqrt(h2 * h2 + rc * rc * rc * rc);
     const LD k = static_cast<LD>(s.gamma[i]) / (4 * 3.14159265358979323846264338L) * (n1 + n2) /
                  den * f;

@@ -490,7 +490,7 @@ TEST(HazardGrid, SymmetricToRoundOffOffTheOrigin) {
   const double tol = 1.2e-7;
   for (int iy = 0; iy < g.ny(); ++iy) {
     for (int ix = 0; ix < g.nx(); ++ix) {
-      const double f = s.force_n[g.CellIndex(ix, iy)];
+      const double f = static_cast<double>(s.force_n[g.CellIndex(ix, iy)]);
       EXPECT_NEAR(s.force_n[g.CellIndex(g.nx() - 1 - ix, iy)], f, tol * f);
       EXPECT_NEAR(s.force_n[g.CellIndex(ix, g.ny() - 1 - iy)], f, tol * f);
     }
@@ -504,7 +504,7 @@ TEST_F(WallJetGrid, CrosswindShiftsTheForceDownwind) {
     for (int iy = 0; iy < grid_.ny(); ++iy) {
       for (int ix = 0; ix < grid_.nx(); ++ix) {
         const Eigen::Vector3d c = grid_.CellCentre(ix, iy);
-        const double f = s.force_n[grid_.CellIndex(ix, iy)];
+        const double f = static_cast<double>(s.force_n[grid_.CellIndex(ix, iy)]);
         sf += f;
         sx += f * c.x();
         sy += f * c.y();
