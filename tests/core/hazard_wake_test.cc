@@ -69,8 +69,8 @@ MeanField RunHazard(const Eigen::Vector3d& wind) {
     for (int c = 0; c < grid->cell_count(); ++c) {
       mf.force[c] += static_cast<double>(hs.force_n[c]);
       // Thresholds respected exactly, frame by frame, on the real field.
-      EXPECT_EQ(hs.index[c], HazardIndex(hs.force_n[c], grid->hazard().thresholds()))
-          << "cell " << c;
+      const double force = static_cast<double>(hs.force_n[c]);
+      EXPECT_EQ(hs.index[c], HazardIndex(force, grid->hazard().thresholds())) << "cell " << c;
     }
     ++n;
   }
