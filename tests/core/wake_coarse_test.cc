@@ -527,7 +527,8 @@ TEST(WakeCoarseTest, MergedFilamentsKeepTheOutwashAndCostLess) {
   // expects the rings at 2.5 R and 4:1 from that of 3.5 R (earlier than the
   // site's 3.5 R / 4 R, so that both merges act within this short wake):
   // the time-mean outwash at 1.5-3.5 R against every filament's.
-  const RotorSpec& rotor = test::Uh60a().rotors[0];
+  const AircraftType uh60 = test::Uh60a();  // Outlives the reference below.
+  const RotorSpec& rotor = uh60.rotors[0];
   constexpr double kHub = 4.572;
   WakeParams full_params = RealtimeParams();
   full_params.turns = TurnsToReach(rotor, full_params, kHub, test::Uh60aVh(), 4.0 * kR);
