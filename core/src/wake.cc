@@ -76,6 +76,9 @@ Result<std::unique_ptr<WakeModel>> WakeModel::Create(std::vector<AircraftType> a
   m->multirate_node_ = params.multirate_steps > 1 && params.release_steps_per_convection_step > 1
                            ? std::clamp(static_cast<int>(std::lround(params.multirate_turns * steps_per_turn)), 1, never)
                            : never;
+  m->old_source_node_ = params.old_source_turns > 0.0 && params.release_steps_per_convection_step > 1
+                            ? internal::FirstNode(params.old_source_turns, steps_per_turn, never)
+                            : never;
   // Merged filaments (wake_merge.cc).
   internal::PlanMerges(*m, steps_per_turn, never, &m->merges_, &m->end_node_);
   return m;
@@ -119,6 +122,17 @@ std::unique_ptr<WakeState> WakeModel::NewState() const {
   s.young_nodes.setZero(3, young);
   s.stage_nodes.setZero(3, k > 1 ? slots : 0);
   s.held_vel.setZero(3, params_.multirate_steps > 1 && k > 1 ? slots : 0);
+  // Multirate old sources: per-slot held velocities and rates, the two
+  // stages' old-source velocities, the points evaluated against the old
+  // sources on held steps (markers and young markers), and the old set.
+  const int old_slots = old_source_node_ <= segments_per_filament_ ? slots : 0;
+  s.old_vel.setZero(3, old_slots);
+  s.old_rate.setZero(3, old_slots);
+  s.old_pred.setZero(3, old_slots);
+  s.old_corr.setZero(3, old_slots);
+  s.old_free.setZero(3, old_slots > 0 ? slots + young : 0);
+  s.fresh_pts.setZero(3, old_slots > 0 ? slots + young : 0);
+  s.fresh_vel.setZero(3, old_slots > 0 ? slots + young : 0);
   s.kept_nodes.reserve(segments_per_filament_ + 1);
   const int bound = params_.root_trailer ? filament_count() : 0;
   s.segments.Reserve(2 * (filament_count() * (segments_per_filament_ + 1) + bound));
@@ -126,6 +140,11 @@ std::unique_ptr<WakeState> WakeModel::NewState() const {
   // vortex of a root trailer, and their images.
   s.filament_segments.resize(k > 1 ? filament_count() : 0);
   for (SegmentSet& f : s.filament_segments) f.Reserve(2 * (segments_per_filament_ + 2));
+  if (old_slots > 0) {
+    s.old_segments.Reserve(2 * (filament_count() * (segments_per_filament_ + 1) + bound));
+    s.filament_old_segments.resize(filament_count());
+    for (SegmentSet& f : s.filament_old_segments) f.Reserve(2 * (segments_per_filament_ + 2));
+  }
   s.azimuth.assign(rotors_.size(), 0.0);
   s.gamma_bound.assign(rotors_.size(), 0.0);
   s.omega.assign(rotors_.size(), 0.0);
@@ -153,6 +172,8 @@ double WakeState::bound_circulation(int r) const { return data_->gamma_bound[r];
 long long WakeState::nonfinite_nodes() const { return data_->nonfinite_nodes; }
 long long WakeState::cut_segments() const { return data_->cut_segments; }
 const WakeEnvironment& WakeState::environment() const { return data_->env; }
+long long WakeState::old_source_refreshes() const { return data_->old_refreshes; }
+double WakeState::old_source_achieved_error() const { return data_->old_error; }
 
 void WakeSegmentProperties(const WakeModel& model, const WakeState& state, int f, int k,
                            double* gamma, double* core_radius) {

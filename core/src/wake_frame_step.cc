@@ -102,12 +102,21 @@ void StepFrame(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_r
   // step; in between they keep their held velocities.
   const bool held = m.multirate_node() <= s.live &&
                     s.convection_steps % m.params().multirate_steps != 0;
+  // Multirate old sources: the old segments go to their own set.
+  const OldSourcePlan plan = PlanOldSources(m, s);
+  SegmentSet* old_set = plan.active ? &s.old_segments : nullptr;
   // Predictor of the existing markers: the wake at t0.
-  BuildStage(m, s, 0, s.young_nodes, s.nodes, 0.0, parallel_for, &s.segments);
+  BuildStage(m, s, 0, s.young_nodes, s.nodes, 0.0, parallel_for, &s.segments, plan.old_from,
+             old_set);
   {
     const int n = PackMarkers(m, s, s.nodes, 0, held);
-    ev.Evaluate(s.segments, core, s.free_pts.leftCols(n), s.free_vel.leftCols(n));
+    if (plan.active) {
+      EvaluateStage(m, s, plan, ev, s.nodes, n, n, 0, 0.0, &s.old_pred);
+    } else {
+      ev.Evaluate(s.segments, core, s.free_pts.leftCols(n), s.free_vel.leftCols(n));
+    }
     UnpackMarkers(m, s, 0, u_inf, &s.vel, held);
+    if (plan.active) AddOldVelocity(m, s, plan, s.nodes, 0, 0.0, &s.vel);
   }
   // Predictor of the young markers, at their release points and times.
   for (int j = 1; j < mr; ++j) {
@@ -121,12 +130,20 @@ void StepFrame(const WakeModel& m, const WakeInputs& in, WakeData& s, double t_r
   // Predicted positions at t0 + H.
   ExtrapolateStage(m, s, mr, h, parallel_for, &s.pos_pred);
   // Corrector: every marker in the wake at t0 + H.
-  BuildStage(m, s, mr, s.young_nodes, s.pos_pred, big_h, parallel_for, &s.segments);
+  BuildStage(m, s, mr, s.young_nodes, s.pos_pred, big_h, parallel_for, &s.segments,
+             plan.old_from, old_set);
   int q = PackMarkers(m, s, s.pos_pred, 0, held);
+  const int n_markers = q;
   for (int f = 0; f < nf; ++f)
     for (int i = 1; i < mr; ++i) s.free_pts.col(q++) = s.young_nodes.col(f * kk + i);
-  ev.Evaluate(s.segments, core, s.free_pts.leftCols(q), s.free_vel.leftCols(q));
+  if (plan.active) {
+    EvaluateStage(m, s, plan, ev, s.pos_pred, n_markers, q, mr, big_h, &s.old_corr);
+  } else {
+    ev.Evaluate(s.segments, core, s.free_pts.leftCols(q), s.free_vel.leftCols(q));
+  }
   q = UnpackMarkers(m, s, 0, u_inf, &s.vel_pred, held);
+  if (plan.active) AddOldVelocity(m, s, plan, s.pos_pred, mr, big_h, &s.vel_pred);
+  if (plan.refresh) StoreOldSources(m, s, plan);
   const bool multirate = s.held_vel.cols() > 0;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < per; ++k) {

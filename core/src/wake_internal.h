@@ -10,6 +10,7 @@
 //   wake_coarsen.cc     the evaluated markers (coarser far wake, multirate)
 //   wake_strength.cc    wall-jet decay and the over-stretch cut
 //   wake_merge.cc       merged old filaments: plan and hand-over
+//   wake_multirate.cc   multirate old sources: split, held velocities, refresh
 //   wake_step.cc        kinematics, the fine step, StepWake
 //   wake_frame_step.cc  the frame step (several release steps per Heun step)
 #ifndef RW_CORE_SRC_WAKE_INTERNAL_H_
@@ -62,6 +63,15 @@ struct WakeData {
   // Multirate (WakeParams::multirate_steps > 1): per node slot, the velocity
   // of its last evaluated convection step (mean of predictor and corrector, m/s).
   Eigen::Matrix3Xd held_vel;
+  // Multirate old sources (WakeParams::old_source_turns; wake_multirate.cc).
+  Eigen::Matrix3Xd old_vel;   // Per node slot: the old sources' velocity at the last refresh (mean of its two stages, m/s).
+  Eigen::Matrix3Xd old_rate;  // Per node slot: its change per convection step (0: held).
+  long long old_refresh_release = -1;  // Release steps taken at the last refresh (-1: none yet).
+  long long old_refresh_step = 0;      // Convection steps taken at the last refresh.
+  int old_interval = 1;                // Convection steps from the last refresh to the next.
+  bool old_rate_valid = false;         // old_rate holds a two-refresh difference.
+  long long old_refreshes = 0;         // Refresh steps taken.
+  double old_error = 0.0;              // Achieved error measured at the last refresh.
 
   // Scratch of a step (its contents do not carry over to the next step).
   std::vector<int> kept_nodes;  // One filament's kept markers (UnpackCubic).
@@ -83,6 +93,14 @@ struct WakeData {
   // Per filament: its segments of a stage geometry (BuildStage), built in
   // parallel and then appended to segments in filament order.
   std::vector<SegmentSet> filament_segments;
+  // Multirate old sources' scratch: the old sources' velocity at the
+  // predictor / corrector markers of a refresh step (slot layout), the
+  // evaluation's old part (packed columns), the points evaluated against
+  // the old sources on a held step and their velocities, the old set and
+  // its per-filament parts.
+  Eigen::Matrix3Xd old_pred, old_corr, old_free, fresh_pts, fresh_vel;
+  SegmentSet old_segments;
+  std::vector<SegmentSet> filament_old_segments;
 };
 
 // Per-segment and per-node helpers (inline: read for every segment of
@@ -128,6 +146,17 @@ inline void Segment(const WakeModel& m, const WakeData& s, int f, int k, double*
   const double g0 = s.birth_gamma[slot] + s.merged_gamma[slot];
   const double age = 0.5 * (s.age[slot] + s.age[slot1]);
   *gamma = Sign(m, f) * g0 * s.decay[slot] * Fade(m, k);
+  *rc = CoreRadius(m, m.filaments()[f].rotor, g0, age);
+}
+
+// Segment k of filament f's existing nodes in a frame-step stage geometry
+// (BuildStage): segment ny + k of the filament, aged by age_shift.
+inline void StageSegment(const WakeModel& m, const WakeData& s, int f, int k, int ny,
+                         double age_shift, double* gamma, double* rc) {
+  const int sl = s.Slot(f, k), sl1 = s.Slot(f, k + 1);
+  const double g0 = s.birth_gamma[sl] + s.merged_gamma[sl];
+  const double age = 0.5 * (s.age[sl] + s.age[sl1]) + age_shift;
+  *gamma = Sign(m, f) * g0 * s.decay[sl] * Fade(m, ny + k);
   *rc = CoreRadius(m, m.filaments()[f].rotor, g0, age);
 }
 
@@ -179,9 +208,12 @@ Status ValidateWakeParams(const WakeParams& params);
 // wake_segments.cc: the segment sets (wake + images).
 void Build(const WakeModel& m, const WakeData& s, const Eigen::Matrix3Xd& pos,
            const Eigen::Matrix3Xd* new_tips, SegmentSet* out);
+// With old_out, the existing segments from node old_from on (a merged
+// chord by its first node; a connecting segment by the node before its
+// merge node) go to *old_out instead of *out.
 void BuildStage(const WakeModel& m, WakeData& s, int ny, const Eigen::Matrix3Xd& young,
                 const Eigen::Matrix3Xd& pos, double age_shift, const ParallelFor& parallel_for,
-                SegmentSet* out);
+                SegmentSet* out, int old_from = 0, SegmentSet* old_out = nullptr);
 
 // wake_coarsen.cc: the evaluated markers and the velocities of all.
 int PackMarkers(const WakeModel& m, WakeData& s, const Eigen::Matrix3Xd& pos, int q,
@@ -199,6 +231,36 @@ void CutOverstretched(const WakeModel& m, WakeData& s, long long steps_after,
 void PlanMerges(const WakeModel& m, double steps_per_turn, int never,
                 std::vector<WakeModel::FilamentMerge>* merges, std::vector<int>* end_node);
 void MergeFilaments(const WakeModel& m, WakeData& s, int released);
+
+// wake_multirate.cc: multirate old sources (WakeParams::old_source_turns).
+// A frame step's plan: whether old sources exist (active) and this step
+// refreshes their velocity, the first existing node whose segments are old
+// (BuildStage's old_from), how many of the newest nodes were released
+// since the last refresh (fresh), convection steps since it (since).
+struct OldSourcePlan {
+  bool active = false;
+  bool refresh = false;
+  int old_from = 0;
+  int fresh = 0;
+  long long since = 0;
+};
+OldSourcePlan PlanOldSources(const WakeModel& m, WakeData& s);
+// Evaluates the packed points free_pts[0, q) (markers of pos in [0, n),
+// then the step's young markers) in s.segments (young) and s.old_segments:
+// on a refresh step free_vel gets both and *old_stage the old part per
+// slot; otherwise free_vel gets the young part, plus the old part at the
+// young markers (and, for AddOldVelocity, at the fresh markers).
+void EvaluateStage(const WakeModel& m, WakeData& s, const OldSourcePlan& plan,
+                   InducedVelocityEvaluator& ev, const Eigen::Matrix3Xd& pos, int n, int q,
+                   int ny, double age_shift, Eigen::Matrix3Xd* old_stage);
+// After UnpackMarkers on a step that is not a refresh: adds the old
+// sources' velocity to every marker's (fresh: evaluated; others: held or
+// extrapolated).
+void AddOldVelocity(const WakeModel& m, WakeData& s, const OldSourcePlan& plan,
+                    const Eigen::Matrix3Xd& pos, int ny, double age_shift, Eigen::Matrix3Xd* vel);
+// On a refresh step, after the corrector: stores the old sources' velocity
+// per marker, measures the achieved error and sets the next interval.
+void StoreOldSources(const WakeModel& m, WakeData& s, const OldSourcePlan& plan);
 
 // wake_step.cc: kinematics and the end of a marker's step.
 Eigen::Vector3d ReleasePoint(const WakeModel& m, const WakeData& s, int f);

@@ -55,6 +55,19 @@ Status ValidateWakeParams(const WakeParams& params) {
     return fail("wake model: multirate_steps must be in [1, 16] (1: off)");
   if (!(params.multirate_turns >= 0.0 && params.multirate_turns <= 400.0))
     return fail("wake model: multirate_turns must be in [0, 400] (beyond turns: inactive)");
+  if (!(params.old_source_turns >= 0.0 && params.old_source_turns <= 400.0))
+    return fail("wake model: old_source_turns must be in [0, 400] (0: off; beyond turns: inactive)");
+  if (!(params.old_source_max_steps >= 1 && params.old_source_max_steps <= 64))
+    return fail("wake model: old_source_max_steps must be in [1, 64]");
+  if (!(params.old_source_error > 0.0 && params.old_source_error <= 1.0))
+    return fail("wake model: old_source_error must be in (0, 1]");
+  if (!(params.old_source_local_nodes >= 0 && params.old_source_local_nodes <= 64))
+    return fail("wake model: old_source_local_nodes must be in [0, 64]");
+  if (params.old_source_turns > 0.0 && params.old_source_local_nodes > 0 &&
+      (params.coarse2_turns > 0.0 || params.coarse4_turns > 0.0))
+    return fail("wake model: old_source_local_nodes cannot be combined with coarse2_turns / coarse4_turns (use 0)");
+  if (params.old_source_turns > 0.0 && params.multirate_steps > 1)
+    return fail("wake model: old_source_turns cannot be combined with multirate_steps > 1");
 
   return Status::Ok();
 }

@@ -49,17 +49,6 @@ void Emit(const WakeModel& m, const WakeData& s, const Eigen::Vector3d& a,
   }
 }
 
-// Segment k of filament f's existing nodes in a frame-step stage geometry
-// (BuildStage): segment ny + k of the filament, aged by age_shift.
-void StageSegment(const WakeModel& m, const WakeData& s, int f, int k, int ny,
-                  double age_shift, double* gamma, double* rc) {
-  const int sl = s.Slot(f, k), sl1 = s.Slot(f, k + 1);
-  const double g0 = s.birth_gamma[sl] + s.merged_gamma[sl];
-  const double age = 0.5 * (s.age[sl] + s.age[sl1]) + age_shift;
-  *gamma = Sign(m, f) * g0 * s.decay[sl] * Fade(m, ny + k);
-  *rc = CoreRadius(m, m.filaments()[f].rotor, g0, age);
-}
-
 }  // namespace
 
 // Builds the segments of the wake whose node positions are pos (same slot
@@ -111,11 +100,12 @@ void Build(const WakeModel& m, const WakeData& s, const Eigen::Matrix3Xd& pos,
 namespace {
 
 // Appends the segments of filament f of a frame step's stage geometry
-// (BuildStage) to out: its young segments, its existing ones, and the bound
-// vortex of a root trailer.
+// (BuildStage) to out: its young segments, its existing ones (from node
+// old_from on to old_out instead, if given), and the bound vortex of a root
+// trailer.
 void BuildStageFilament(const WakeModel& m, const WakeData& s, int f, int ny,
                         const Eigen::Matrix3Xd& young, const Eigen::Matrix3Xd& pos,
-                        double age_shift, SegmentSet* out) {
+                        double age_shift, SegmentSet* out, int old_from, SegmentSet* old_out) {
   const int kk = m.params().release_steps_per_convection_step;
   const int n = m.segments_per_filament();
   const double h = m.time_step_s();
@@ -141,7 +131,8 @@ void BuildStageFilament(const WakeModel& m, const WakeData& s, int f, int ny,
     StageSegment(m, s, f, k, ny, age_shift, &g, &rc);
     acc.Add(g, rc, (pos.col(sl1) - pos.col(sl)).norm());
     if (!KeptSource(m, s.steps, k + 1, last)) continue;
-    Emit(m, s, pos.col(s.Slot(f, ka)), pos.col(sl1), acc.Gamma(), acc.CoreRadius(), out);
+    Emit(m, s, pos.col(s.Slot(f, ka)), pos.col(sl1), acc.Gamma(), acc.CoreRadius(),
+         old_out != nullptr && ka >= old_from ? old_out : out);
     acc = Merged();
     ka = k + 1;
   }
@@ -176,7 +167,7 @@ void Append(const SegmentSet& in, SegmentSet* out) {
 // the same order as one loop over the filaments.
 void BuildStage(const WakeModel& m, WakeData& s, int ny, const Eigen::Matrix3Xd& young,
                 const Eigen::Matrix3Xd& pos, double age_shift, const ParallelFor& parallel_for,
-                SegmentSet* out) {
+                SegmentSet* out, int old_from, SegmentSet* old_out) {
   const int nf = s.filament_count;
   const int n = m.segments_per_filament();
   // The chunk body captures one pointer, so the ParallelFor's
@@ -188,24 +179,32 @@ void BuildStage(const WakeModel& m, WakeData& s, int ny, const Eigen::Matrix3Xd&
     const Eigen::Matrix3Xd& young;
     const Eigen::Matrix3Xd& pos;
     double age_shift;
+    int old_from;
+    bool split;
     void Run(int f) const {
       SegmentSet& part = s.filament_segments[f];
       part.Clear();
-      BuildStageFilament(m, s, f, ny, young, pos, age_shift, &part);
+      SegmentSet* old_part = split ? &s.filament_old_segments[f] : nullptr;
+      if (split) old_part->Clear();
+      BuildStageFilament(m, s, f, ny, young, pos, age_shift, &part, old_from, old_part);
     }
   };
-  const Job job{m, s, ny, young, pos, age_shift};
+  const Job job{m, s, ny, young, pos, age_shift, old_from, old_out != nullptr};
   const Job* jp = &job;
   parallel_for(nf, [jp](int f) { jp->Run(f); });
   out->Clear();
   for (int f = 0; f < nf; ++f) Append(s.filament_segments[f], out);
+  if (old_out != nullptr) {
+    old_out->Clear();
+    for (int f = 0; f < nf; ++f) Append(s.filament_old_segments[f], old_out);
+  }
   // Connecting segments of the merged filaments (see Build).
   for (const WakeModel::FilamentMerge& mg : m.merges()) {
     if (mg.node > std::min(s.live, n - ny)) continue;
     double g, rc;
     StageSegment(m, s, mg.source, mg.node - 1, ny, age_shift, &g, &rc);
     Emit(m, s, pos.col(s.Slot(mg.source, mg.node)), pos.col(s.Slot(mg.target, mg.node - mg.offset)),
-         g, rc, out);
+         g, rc, old_out != nullptr && mg.node - 1 >= old_from ? old_out : out);
   }
 }
 

@@ -138,6 +138,33 @@ struct WakeParams {
   // positions. In [1, 16]; multirate_turns in [0, 400] (beyond turns: inactive).
   int multirate_steps = 1;
   double multirate_turns = 0.0;
+  // Multirate old sources (frame steps only, release_steps_per_convection_step
+  // > 1; 0: off, the default). The segments released more than
+  // old_source_turns before a refresh step are the old sources: the
+  // velocity they induce at every marker is evaluated on refresh steps only
+  // and held per marker between refreshes (with old_source_extrapolate:
+  // extrapolated linearly from the marker's last two refreshes), while the
+  // younger segments are summed at every marker every step; markers released
+  // since the last refresh get the old sources' velocity evaluated every
+  // step. A segment keeps its class between refreshes (the split is by
+  // release step), so no segment is missed or summed twice. Refresh steps
+  // adapt: at each refresh the change of the old sources' velocity against
+  // what was used (relative L2 over the markers, against their total
+  // velocity) is the achieved error e of the interval n just held, and the
+  // next interval is n (old_source_error / e)^(1/p) convection steps (p = 1
+  // held, 2 extrapolated), at most 2 n and old_source_max_steps, at least 1.
+  // old_source_turns in [0, 400] (beyond turns: inactive);
+  // old_source_max_steps in [1, 64]; old_source_error in (0, 1]. Not
+  // combined with multirate_steps > 1.
+  double old_source_turns = 0.0;
+  int old_source_max_steps = 8;
+  double old_source_error = 1.0e-3;
+  bool old_source_extrapolate = false;
+  // With old_source_turns: a marker's own filament's old segments within
+  // this many nodes of it (and their images) are summed every step, not
+  // held (the local self-induction changes with the filament's kinks from
+  // step to step). In [0, 64]; not combined with coarse2_turns / coarse4_turns.
+  int old_source_local_nodes = 8;
   // Merged old filaments (0: off, the default). Beyond merge2_turns of age
   // the Nb tip filaments of a rotor are represented by Nb/2, beyond
   // merge4_turns by Nb/4 (a level applies to rotors whose blade count it
@@ -227,6 +254,9 @@ class WakeModel {
   // Returns the first node index evaluated only every multirate_steps-th
   // convection step (larger than any node when off).
   int multirate_node() const { return multirate_node_; }
+  // Returns the first node index whose segments are old sources at a
+  // refresh step (WakeParams::old_source_turns; larger than any node when off).
+  int old_source_node() const { return old_source_node_; }
   // One merge of WakeParams::merge2_turns / merge4_turns: filament `source`
   // ends at node `node` and joins filament `target` at node `node - offset`
   // (its youngest marker at the same azimuth). In level order.
@@ -269,6 +299,7 @@ class WakeModel {
   int coarse2_node_ = 0;
   int coarse4_node_ = 0;
   int multirate_node_ = 0;
+  int old_source_node_ = 0;
   std::vector<FilamentMerge> merges_;
   std::vector<int> end_node_;
   double time_step_s_ = 0.0;
@@ -310,6 +341,12 @@ class WakeState {
   long long cut_segments() const;
   // Returns the environment of the last step.
   const WakeEnvironment& environment() const;
+  // Multirate old sources (WakeParams::old_source_turns): the refresh steps
+  // taken, and the achieved relative error measured at the last refresh
+  // (the old sources' velocity used against the refreshed one, L2 over the
+  // markers relative to their total velocity; 0 before the second refresh).
+  long long old_source_refreshes() const;
+  double old_source_achieved_error() const;
 
  private:
   friend class WakeModel;  // NewState sizes the data.
