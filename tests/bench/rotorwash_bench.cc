@@ -26,6 +26,7 @@
 #include <string>
 #include <utility>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "support/norms.h"
@@ -62,14 +63,22 @@ struct HoverWake {
 
 constexpr int kFrameStep = 5;  // Release steps per convection step of the real-time wake.
 
-const HoverWake& GrownWake(int turns, int release_steps_per_convection_step = kFrameStep) {
-  static std::map<std::pair<int, int>, std::unique_ptr<HoverWake>> cache;
-  auto& slot = cache[{turns, release_steps_per_convection_step}];
+// old_source_turns > 0: the multirate old sources (WakeParams
+// old_source_turns, refreshed at most every old_source_max_steps frame
+// steps; grown with them too).
+const HoverWake& GrownWake(int turns, int release_steps_per_convection_step = kFrameStep,
+                           double old_source_turns = 0.0, int old_source_max_steps = 1) {
+  static std::map<std::tuple<int, int, double, int>, std::unique_ptr<HoverWake>> cache;
+  auto& slot = cache[{turns, release_steps_per_convection_step, old_source_turns, old_source_max_steps}];
   if (!slot) {
     slot = std::make_unique<HoverWake>();
     WakeParams params;
     params.turns = turns;
     params.release_steps_per_convection_step = release_steps_per_convection_step;
+    params.old_source_turns = old_source_turns;
+    params.old_source_max_steps = old_source_max_steps;
+    params.old_source_error = 1.0;  // The interval is the cap (the error is measured, not bounded).
+
     auto model = WakeModel::Create({rw::test::Uh60a()}, params);
     if (!model.ok()) {
       std::fprintf(stderr, "wake model: %s\n", model.message().c_str());
@@ -116,9 +125,30 @@ Eigen::Matrix3Xd RandomBoxPoints(int m) {
 
 // One frame: the wake step (self-induction through a multipole evaluator)
 // and the rotorwash at the fixed field points (prepared target tree).
+// Counts the wake's evaluations of a frame: near pairs and targets summed
+// over every call (the multipole's stats are the last call's).
+class CountingEvaluator final : public InducedVelocityEvaluator {
+ public:
+  explicit CountingEvaluator(const MultipoleOptions& options) : ev_(options) {}
+  void Evaluate(const SegmentSet& sources, CoreModel model,
+                const Eigen::Ref<const Eigen::Matrix3Xd>& targets,
+                Eigen::Ref<Eigen::Matrix3Xd> velocities) override {
+    ev_.Evaluate(sources, model, targets, velocities);
+    near_pairs += ev_.stats().near_interactions;
+    target_count += targets.cols();
+  }
+  const MultipoleStats& stats() const { return ev_.stats(); }
+  long long near_pairs = 0, target_count = 0;
+
+ private:
+  MultipoleEvaluator ev_;
+};
+
 void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& points, int threads,
-               int release_steps_per_convection_step, double field_error = 1e-4) {
-  const HoverWake& hw = GrownWake(turns, release_steps_per_convection_step);
+               int release_steps_per_convection_step, double field_error = 1e-4,
+               double old_source_turns = 0.0, int old_source_max_steps = 1) {
+  const HoverWake& hw =
+      GrownWake(turns, release_steps_per_convection_step, old_source_turns, old_source_max_steps);
   WakeState wake = *hw.grown;
   std::unique_ptr<TwoThreadPool> pool;
   MultipoleOptions options;
@@ -150,7 +180,8 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   // machine's noise. The fine-step variant keeps the default 1e-4.
   MultipoleOptions wake_options = options;
   if (release_steps_per_convection_step > 1) wake_options.relative_error = 1e-3;
-  MultipoleEvaluator wake_eval(wake_options), field_eval(field_options);
+  CountingEvaluator wake_eval(wake_options);
+  MultipoleEvaluator field_eval(field_options);
   field_eval.PrepareTargets(points);
   SegmentSet segments;
   segments.Reserve(2 * hw.model->max_segments());
@@ -161,6 +192,7 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   BuildWakeSegments(*hw.model, wake, &segments);
   field_eval.EvaluatePrepared(segments, core, vel);
   double seconds = 0.0, cpu_seconds = 0.0, wake_seconds = 0.0, wake_cpu_seconds = 0.0;
+  wake_eval.near_pairs = wake_eval.target_count = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = ThreadCpuSeconds();
@@ -195,6 +227,13 @@ void RunFrames(benchmark::State& state, int turns, const Eigen::Matrix3Xd& point
   state.counters["wake_used_direct"] = wake_eval.stats().used_direct ? 1 : 0;
   state.counters["wake_near_pairs"] = static_cast<double>(wake_eval.stats().near_interactions);
   state.counters["wake_m2l"] = static_cast<double>(wake_eval.stats().m2l);
+  // Summed over the frame's wake evaluations (every call of a frame step).
+  state.counters["wake_near_pairs_per_frame"] =
+      static_cast<double>(wake_eval.near_pairs) / static_cast<double>(state.iterations());
+  state.counters["wake_targets_per_frame"] =
+      static_cast<double>(wake_eval.target_count) / static_cast<double>(state.iterations());
+  state.counters["old_source_turns"] = old_source_turns;
+  state.counters["old_source_max_steps"] = old_source_max_steps;
   state.counters["field_near_pairs"] = static_cast<double>(field_eval.stats().near_interactions);
   state.counters["field_m2l"] = static_cast<double>(field_eval.stats().m2l);
   state.counters["field_tree_sources"] = field_eval.stats().tree_sources;
@@ -249,6 +288,22 @@ BENCHMARK(BM_RealtimeCurve)
     ->Args({5, 10000, 1})
     ->Args({50, 100000, 1})
     ->ArgNames({"turns", "points", "release_steps_per_convection_step"})
+    ->UseRealTime()
+    ->MinTime(0.5)
+    ->Unit(benchmark::kMillisecond);
+
+// The 50-turn rows of the real-time curve with the multirate old sources
+// (WakeParams::old_source_turns 20, about 3.5 R of the rings' spread at
+// 25 ft; refreshed every old_source_max_steps-th frame step, the interval
+// as capped, the error measured: core/README.md, "Multirate old sources");
+// args = (points, old_source_max_steps), one thread, frame-step wake.
+void BM_RealtimeCurveMultirate(benchmark::State& state) {
+  const Eigen::Matrix3Xd points = RandomBoxPoints(static_cast<int>(state.range(0)));
+  RunFrames(state, 50, points, 1, kFrameStep, 1e-4, 20.0, static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_RealtimeCurveMultirate)
+    ->ArgsProduct({{100, 100000}, {4, 8}})
+    ->ArgNames({"points", "old_source_max_steps"})
     ->UseRealTime()
     ->MinTime(0.5)
     ->Unit(benchmark::kMillisecond);
