@@ -34,6 +34,10 @@ h = Harness()
 
 N_STATIONS = int(os.environ.get("RW_SOAK_STATIONS", "32"))
 BOXES_PER_STATION = int(os.environ.get("RW_SOAK_BOXES", "2"))
+# Cables of 20 links: the first hangs from station 0's aircraft, the others
+# (one each from stations 1..) lie on the ground on a 12 m circle, as in
+# rotorwash-bench-dds. Issue 13's soak: RW_SOAK_BOXES=16 RW_SOAK_CABLES=10.
+N_CABLES = max(1, min(int(os.environ.get("RW_SOAK_CABLES", "1")), int(os.environ.get("RW_SOAK_STATIONS", "32"))))
 WINDOW_S = float(os.environ.get("RW_SOAK_S", "10"))
 # A long run would write gigabytes of per-frame JSON (every station gets
 # every pose, hazard and flow result): beyond 2 min the stations only count
@@ -77,6 +81,15 @@ def station_script(i):
                  "      - {t: 0, position: [0, 0, %g]}\n" % HUB_Z)
         lines.append("      - {object_id: s00_sling, shape: CABLE, dimensions: [0.0127, 0, 3.048],"
                      " mass_kg: 2, cable_segments: 20, attached_to: h60}")
+    elif i < N_CABLES:
+        # Lying: the cable's axis (body -z) turned horizontal, along the bearing.
+        b = 2 * math.pi * i / N_CABLES
+        w1, z1 = math.cos(b / 2), math.sin(b / 2)
+        c = math.cos(math.pi / 4)
+        lines.append("      - {object_id: s%02d_cable, shape: CABLE, dimensions: [0.0127, 0, 3.048],"
+                     " mass_kg: 2, cable_segments: 20, initial_position: [%.3f, %.3f, 0.01],"
+                     " initial_orientation: [%.6f, %.6f, %.6f, %.6f]}"
+                     % (i, 12 * math.cos(b), 12 * math.sin(b), w1 * c, w1 * c, z1 * c, c * z1))
     return head + """personnel:
   - {person_id: s%02d_person, position: [%.3f, %.3f, 0], heading_rad: 0}
 steps:
@@ -180,7 +193,7 @@ h.check(w1 - w0 >= 0.8 * WINDOW_S, "common window of all %d stations: %.1f s (al
         "after the first)" % (N_STATIONS, w1 - w0, max(ready) - min(ready)))
 
 # Every box, the cable and the start signal "go" have poses.
-n_objects = N_STATIONS * BOXES_PER_STATION + 2
+n_objects = N_STATIONS * BOXES_PER_STATION + N_CABLES + 1
 status = [s for s in h.read("s00", "server_status") if w0 <= s["wall"] <= w1]
 h.check(len(status) >= 2, "%d ServerStatus samples in the window" % len(status))
 if len(status) < 2:
@@ -248,7 +261,7 @@ for i, n in enumerate(names):
                     % (n, got, topic, need, per_frame, frames + 1))
         continue
     per_frame = [("object_pose", frames_of(n, "object_pose", "object_id"), n_objects),
-                 ("cable_state", frames_of(n, "cable_state", "object_id", "s00_sling"), 1),
+                 ("cable_state", frames_of(n, "cable_state", "object_id"), N_CABLES),
                  ("personnel_hazard", frames_of(n, "personnel_hazard", "person_id", "%s_person" % n), 1)]
     for topic, got, n_keys in per_frame:
         pairs = n_keys * len(want)
@@ -281,8 +294,8 @@ else:
 
 print("\nsoak summary")
 print("  %-28s %s" % ("stations", N_STATIONS))
-print("  %-28s %d boxes + 1 cable, %d persons, %d queries x %d points"
-      % ("inputs", N_STATIONS * BOXES_PER_STATION, N_STATIONS, N_STATIONS, QUERY_POINTS))
+print("  %-28s %d boxes + %d cables, %d persons, %d queries x %d points"
+      % ("inputs", N_STATIONS * BOXES_PER_STATION, N_CABLES, N_STATIONS, N_STATIONS, QUERY_POINTS))
 print("  %-28s %.1f s, frames %d..%d (%d)" % ("window", w1 - w0, f0, f1, frames))
 print("  %-28s %.3f Hz (blade passage %.3f)" % ("frame rate", rate, BLADE_PASSAGE_HZ))
 print("  %-28s %d (%.3f %% of frames)" % ("overruns in window", overruns, 100.0 * overruns / max(frames, 1)))
