@@ -64,8 +64,10 @@ struct WakeData {
   // of its last evaluated convection step (mean of predictor and corrector, m/s).
   Eigen::Matrix3Xd held_vel;
   // Multirate old sources (WakeParams::old_source_turns; wake_multirate.cc).
-  Eigen::Matrix3Xd old_vel;   // Per node slot: the old sources' velocity at the last refresh (mean of its two stages, m/s).
-  Eigen::Matrix3Xd old_rate;  // Per node slot: its change per convection step (0: held).
+  // Per node slot: the old sources' velocity at the last refresh (mean of
+  // its two stages, m/s) and its change per convection step (0: held).
+  Eigen::Matrix3Xd old_vel;
+  Eigen::Matrix3Xd old_rate;
   long long old_refresh_release = -1;  // Release steps taken at the last refresh (-1: none yet).
   long long old_refresh_step = 0;      // Convection steps taken at the last refresh.
   int old_interval = 1;                // Convection steps from the last refresh to the next.

@@ -142,8 +142,8 @@ void StoreOldSources(const WakeModel& m, WakeData& s, const OldSourcePlan& plan)
       const Eigen::Vector3d used = s.old_vel.col(sl) + n * s.old_rate.col(sl);
       err2 += (now - used).squaredNorm();
       norm2 += (0.5 * (s.vel.col(sl) + s.vel_pred.col(sl))).squaredNorm();
-      s.old_rate.col(sl) =
-          p.old_source_extrapolate ? Eigen::Vector3d((now - s.old_vel.col(sl)) / n) : Eigen::Vector3d::Zero();
+      s.old_rate.col(sl) = p.old_source_extrapolate ? Eigen::Vector3d((now - s.old_vel.col(sl)) / n)
+                                                    : Eigen::Vector3d::Zero();
     } else {
       s.old_rate.col(sl).setZero();
     }

@@ -107,7 +107,7 @@ TEST(WakeMultirateTest, HeldOldSourcesKeepTheRotorInflow) {
   // the old class has been active for 1.3 s; the band is 1 % plus three
   // standard errors of the difference of the means (frames as independent
   // samples: the inflow of this young wake fluctuates frame to frame).
-  // Measured: -14.19 (se 0.03) every step, -14.06 (se 0.08) m/s held (0.9 %).
+  // Measured: -14.19 (se 0.03) every step, -13.93 (se 0.07) m/s held (1.8 %).
   DirectEvaluator ev;
   WakeRun every = MakeUh60aRun(Params(0.0, 1, 1e-3), kHub);
   WakeRun held = MakeUh60aRun(Params(3.0, 4, 1.0), kHub);
@@ -142,9 +142,12 @@ TEST(WakeMultirateTest, SameBitsOnAnyThreadsAndAfterACopyBetweenRefreshes) {
   // The split, the held velocities and the refresh clock are part of the
   // state: SerialFor, 1 and 2 threads (multipole at 1e-3, as the site runs
   // it) step to the same bits, and a copy taken between two refreshes steps
-  // on to the bits of the original.
+  // on to the bits of the original (with the local window of
+  // old_source_local_nodes on, so that its sums are covered too).
   auto run_once = [](ParallelFor pf, bool copy) {
-    WakeRun run = MakeUh60aRun(Params(3.0, 4, 1.0), 4.572);
+    WakeParams p = Params(3.0, 4, 1.0);
+    p.old_source_local_nodes = 8;
+    WakeRun run = MakeUh60aRun(p, 4.572);
     MultipoleOptions o;
     o.relative_error = 1e-3;
     o.parallel_for = pf;

@@ -162,9 +162,11 @@ struct WakeParams {
   bool old_source_extrapolate = false;
   // With old_source_turns: a marker's own filament's old segments within
   // this many nodes of it (and their images) are summed every step, not
-  // held (the local self-induction changes with the filament's kinks from
-  // step to step). In [0, 64]; not combined with coarse2_turns / coarse4_turns.
-  int old_source_local_nodes = 8;
+  // held (its local self-induction, which moves with the filament's own
+  // kinks). 0 (default): held with the rest; 8 or 32 changed the achieved
+  // error by < 2 % for 25 % (8) or 100 % (32) more CPU (core/README.md).
+  // In [0, 64]; not combined with coarse2_turns / coarse4_turns.
+  int old_source_local_nodes = 0;
   // Merged old filaments (0: off, the default). Beyond merge2_turns of age
   // the Nb tip filaments of a rotor are represented by Nb/2, beyond
   // merge4_turns by Nb/4 (a level applies to rotors whose blade count it
