@@ -35,6 +35,10 @@ rest_angular_speed_rad_s: 0.1    # Angular speed below which a body may be at re
 rest_time_s: 0.5                 # Time below both before at_rest is reported (s), >= 0.
 sleep_load_fraction: 0.01        # An object at rest sleeps (frozen, costs nothing) until a body's load
                                  # changes by more than this fraction of its weight, 0..1 (0: never).
+sleep_safety_factor: 0.8         # A sleeper resting on the ground or deck alone stays asleep while its
+                                 # load holds it with this safety factor against sliding, turning and
+                                 # tipping (static equilibrium, Coulomb friction), 0..1 (0: off).
+sleep_support_margin_m: 0.01     # Its support polygon (ground contact points) shrunk by this (m), 0..0.1.
 max_speed_m_s: 150.0             # Guard: a faster body is reset (m/s), > 0.
 max_angular_speed_rad_s: 1000.0  # Guard: a faster-spinning body is reset (rad/s), > 0.
 max_consecutive_resets: 10       # Frames in a row a body may be reset before it is removed, >= 0.

@@ -6,6 +6,11 @@
 #include <cstdint>
 
 namespace rw::physics {
+namespace {
+
+constexpr double kVerticalNormal = 0.999;  // cos(2.6 deg).
+
+}  // namespace
 
 void WorldImpl::NearCallback(void* data, dGeomID g1, dGeomID g2) {
   WorldImpl* w = static_cast<WorldImpl*>(data);
@@ -56,6 +61,22 @@ void WorldImpl::NearCallback(void* data, dGeomID g1, dGeomID g2) {
     dJointAttach(j, b1, b2);
   }
   if (n > 0) w->LogContacts(t1, t2, n, mu > 0.0 ? 3 : 1);  // Normal (+ two friction) rows each.
+  // The support of a body resting on static geometry (sleep.cc): its points
+  // of contact through a horizontal surface (the normal within 2.6 deg of
+  // vertical); any other contact makes it touched.
+  if (o1 != nullptr && o2 != nullptr) {
+    if (n > 0) o1->touched_other = o2->touched_other = true;
+  } else if (o1 != nullptr || o2 != nullptr) {
+    Object* o = o1 != nullptr ? o1 : o2;
+    for (int i = 0; i < n; ++i) {
+      const dContactGeom& c = w->contact_buf_[i].geom;
+      if (std::abs(c.normal[2]) >= kVerticalNormal) {
+        o->ground_points.emplace_back(c.pos[0], c.pos[1], c.pos[2]);
+      } else {
+        o->touched_other = true;
+      }
+    }
+  }
 }
 
 }  // namespace rw::physics

@@ -96,6 +96,8 @@ bool WorldImpl::Step(core::FlowField& flow, double dt, const std::function<bool(
   for (Object& o : objects_) {
     if (!o.live) continue;
     o.reset_this_frame = false;
+    o.ground_points.clear();
+    o.touched_other = false;
     SaveGood(o);
   }
   SampleFlow(flow, time_s_);

@@ -114,6 +114,19 @@ struct Object {
   // after rest_time_s awake, so that a body the new load starts moving
   // slowly is not frozen before it reaches the rest speed.
   double awake_timer = 0.0;
+  // This frame's contacts (contacts.cc), cleared at the start of every frame:
+  // the points of the contacts with static geometry whose normal is
+  // vertical, and whether any other contact (another object, a vertical
+  // face) touched it.
+  std::vector<Vector3d> ground_points;
+  bool touched_other = false;
+  // Resting on static ground (sleep.cc, WorldParams::sleep_safety_factor):
+  // set when it fell asleep with the support polygon of that frame's ground
+  // points (convex hull, counter-clockwise, site x-y) at height support_z;
+  // a sleeper without it keeps the load-change rule.
+  bool on_ground = false;
+  std::vector<Eigen::Vector2d> support;
+  double support_z = 0.0;
   bool aero_ok = true;               // Air samples finite this frame.
   bool reset_this_frame = false;
   bool remove_pending = false;
@@ -177,6 +190,7 @@ class WorldImpl {
   int point_count_ = 0;
   bool batch_stale_ = false;  // points_ / air_ not yet resized to point_count_ (Relayout).
   std::vector<Wrench> load_scratch_;  // CheckSleeper's loads of one object (sleep.cc).
+  std::vector<BodyState> sleep_scratch_;  // Sleep's saved velocities of one object (sleep.cc).
   WorldStepStats stats_;              // Of the last Step (world_stats.cc).
 
  private:
@@ -209,7 +223,14 @@ class WorldImpl {
   // sleep.cc
   void BodyLoads(const Object& o, std::vector<Wrench>* loads) const;
   bool MaySleep(const Object& o) const;
+  // Puts o to sleep (MaySleep true), unless it rests on static ground
+  // (RecordSupport) and its load fails the equilibrium check.
   void Sleep(Object& o);
+  // Sets o.on_ground and o.support from this frame's contacts.
+  void RecordSupport(Object& o) const;
+  // Returns true if body load w (BodyLoads) holds o, resting on its
+  // support, in static equilibrium with the safety factor and margin.
+  bool HeldOnGround(const Object& o, const Wrench& w) const;
   void Wake(Object& o);
   // Returns true if a geom of o's axis-aligned bounding box comes within
   // margin (m) of one of boxes (ODE AABB order: min x, max x, min y, ...).

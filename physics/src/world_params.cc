@@ -59,6 +59,14 @@ core::Status ValidateWorldParams(const WorldParams& p) {
       p.sleep_load_fraction > 1.0) {
     return fail("sleep_load_fraction", "must be in [0, 1]");
   }
+  if (!std::isfinite(p.sleep_safety_factor) || p.sleep_safety_factor < 0.0 ||
+      p.sleep_safety_factor > 1.0) {
+    return fail("sleep_safety_factor", "must be in [0, 1]");
+  }
+  if (!std::isfinite(p.sleep_support_margin_m) || p.sleep_support_margin_m < 0.0 ||
+      p.sleep_support_margin_m > 0.1) {
+    return fail("sleep_support_margin_m", "must be in [0, 0.1]");
+  }
   if (Status s = positive(p.max_speed_m_s, "max_speed_m_s"); !s.ok()) return s;
   if (Status s = positive(p.max_angular_speed_rad_s, "max_angular_speed_rad_s"); !s.ok()) return s;
   if (p.max_consecutive_resets < 0) return fail("max_consecutive_resets", "must be >= 0");

@@ -43,6 +43,9 @@ void WorldImpl::Save(WorldSnapshot* s) const {
     s->data.push_back(o.asleep ? 1.0 : 0.0);
     if (o.asleep) {
       for (const Wrench& w : o.sleep_load) s->data.insert(s->data.end(), w.data(), w.data() + 6);
+      s->data.insert(s->data.end(), {o.on_ground ? 1.0 : 0.0, o.support_z,
+                                     static_cast<double>(o.support.size())});
+      for (const Eigen::Vector2d& q : o.support) s->data.insert(s->data.end(), {q.x(), q.y()});
     }
   }
 }
@@ -94,6 +97,17 @@ core::Status WorldImpl::Restore(const WorldSnapshot& s) {
       for (size_t b = 0; b < o.bodies.size(); ++b, k += 6) {
         o.sleep_load.push_back(Wrench(Eigen::Map<const Wrench>(&d[k])));
       }
+      o.on_ground = d[k] != 0.0;
+      o.support_z = d[k + 1];
+      o.support.resize(static_cast<size_t>(d[k + 2]));
+      k += 3;
+      for (Eigen::Vector2d& q : o.support) {
+        q = Eigen::Vector2d(d[k], d[k + 1]);
+        k += 2;
+      }
+    } else {
+      o.on_ground = false;
+      o.support.clear();
     }
     for (dBodyID b : o.bodies) {
       if (o.asleep) {

@@ -47,6 +47,8 @@ const std::vector<Key<WorldParams>>& WorldKeys() {
       {"rest_angular_speed_rad_s", &WorldParams::rest_angular_speed_rad_s},
       {"rest_time_s", &WorldParams::rest_time_s},
       {"sleep_load_fraction", &WorldParams::sleep_load_fraction},
+      {"sleep_safety_factor", &WorldParams::sleep_safety_factor},
+      {"sleep_support_margin_m", &WorldParams::sleep_support_margin_m},
       {"max_speed_m_s", &WorldParams::max_speed_m_s},
       {"max_angular_speed_rad_s", &WorldParams::max_angular_speed_rad_s},
       {"max_consecutive_resets", &WorldParams::max_consecutive_resets},

@@ -387,6 +387,26 @@ void BM_SiteWorld500(benchmark::State& state) {
   std::unique_ptr<physics::SiteState> site = RestoredSite(g, pf);
   SiteRun run;
   double rows = 0.0, rows_cubed = 0.0, contacts = 0.0, islands = 0.0, iterative_rows = 0.0;
+  double awake = 0.0, awake_late = 0.0;
+  int frame = 0;
+  // The boxes' outcome (physics/README.md): thrown, rose more than 0.25 m at
+  // some frame; blown, not thrown and ended more than 0.5 m from the start;
+  // else stays. Mean travel (end minus start) by mass band 1-10 / 10-100 /
+  // 100-600 kg.
+  const physics::World& world = physics::SiteWorld(*site);
+  std::vector<physics::ObjectHandle> boxes;
+  std::vector<Eigen::Vector3d> start;
+  std::vector<double> top, mass;
+  for (const physics::ObjectSpec& s : g.objects) {
+    if (s.shape != physics::ShapeKind::kBox) continue;
+    const physics::ObjectHandle h = world.Find(s.object_id);
+    physics::ObjectPose p;
+    if (!world.Pose(h, &p)) continue;
+    boxes.push_back(h);
+    start.push_back(p.position);
+    top.push_back(p.position.z());
+    mass.push_back(s.mass_kg);
+  }
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = ThreadCpuSeconds();
@@ -408,7 +428,36 @@ void BM_SiteWorld500(benchmark::State& state) {
     contacts += static_cast<double>(w.contacts);
     islands += static_cast<double>(w.islands);
     iterative_rows += static_cast<double>(w.iterative_rows);
+    awake += w.awake_objects;
+    if (++frame > 35) awake_late += w.awake_objects;
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      physics::ObjectPose p;
+      if (world.Pose(boxes[i], &p)) top[i] = std::max(top[i], p.position.z());
+    }
   }
+  int thrown = 0, blown = 0, stay = 0;
+  double travel[3] = {0, 0, 0}, band[3] = {0, 0, 0};
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    physics::ObjectPose p;
+    if (!world.Pose(boxes[i], &p)) continue;
+    const double moved = (p.position - start[i]).norm();
+    if (top[i] - start[i].z() > 0.25) {
+      ++thrown;
+    } else if (moved > 0.5) {
+      ++blown;
+    } else {
+      ++stay;
+    }
+    const int b = mass[i] < 10.0 ? 0 : (mass[i] < 100.0 ? 1 : 2);
+    travel[b] += moved;
+    band[b] += 1.0;
+  }
+  state.counters["boxes_thrown"] = thrown;
+  state.counters["boxes_blown"] = blown;
+  state.counters["boxes_stay"] = stay;
+  state.counters["travel_1_10kg_m"] = band[0] > 0 ? travel[0] / band[0] : 0.0;
+  state.counters["travel_10_100kg_m"] = band[1] > 0 ? travel[1] / band[1] : 0.0;
+  state.counters["travel_100_600kg_m"] = band[2] > 0 ? travel[2] / band[2] : 0.0;
   ReportSiteRun(state, g, run, threads);
   const double n = static_cast<double>(run.realtime_fraction.size());
   state.counters["ode_rows"] = rows / n;
@@ -417,6 +466,8 @@ void BM_SiteWorld500(benchmark::State& state) {
   state.counters["ode_islands"] = islands / n;
   state.counters["ode_iterative_rows"] = iterative_rows / n;
   state.counters["awake_objects"] = physics::SiteWorld(*site).last_step_stats().awake_objects;
+  state.counters["awake_mean"] = awake / n;
+  state.counters["awake_mean_last35"] = frame > 35 ? awake_late / (frame - 35) : 0.0;
 }
 BENCHMARK(BM_SiteWorld500)
     ->Arg(1)

@@ -166,6 +166,33 @@ struct WorldParams {
   // 0.01: a 1 % change of a resting body's load moves it by less than the
   // contact's compliance unless it was within 1 % of sliding or tipping.
   double sleep_load_fraction = 0.01;
+  // Resting on static ground (physics/src/sleep.cc, physics/README.md
+  // "Sleeping"): a one-body rigid object whose contacts, over the frame it
+  // fell asleep in, were all with the ground plane or the deck's top (none
+  // with another object, none with a vertical face) stays asleep while its
+  // current load holds it in static equilibrium with Coulomb friction, with
+  // this safety factor s, instead of by the load-change rule above: net
+  // normal force N = W - L_up > 0; horizontal force and yaw moment (about
+  // the normal force's centre) with |F_h| / (s mu N) + |M_z| / (s mu N r)
+  // <= 1, r a conservative lever arm (half the distance from that centre to
+  // the nearest support point); and about every edge of its support polygon
+  // an overturning moment at most s times the weight's restoring moment.
+  // One that fails the check when it would fall asleep stays awake. W is
+  // the weight less buoyancy, L_up the air's upward force. 0 turns the
+  // check off: every sleeper keeps the load-change rule. In [0, 1].
+  // 0.8: the flow is sampled once a frame and a sleeper checked once a
+  // frame, so a load that grows within a frame is seen a frame late; it
+  // wakes at 80 % of the load that moves it, so only a load rising by a
+  // quarter within 1/17 s could move it unseen.
+  double sleep_safety_factor = 0.8;
+  // The support polygon (the convex hull of the ground contact points of
+  // the frame the object fell asleep in) is shrunk by this (m) on every
+  // side before the moment check; an object whose centre of mass is not
+  // above the shrunk polygon keeps the load-change rule. In [0, 0.1].
+  // 0.01: ODE puts a face's contact points at its corners, where a real
+  // edge is rounded and the soft contact sinks; 1 cm is 2.7 % of a 0.75 m
+  // box's half width.
+  double sleep_support_margin_m = 0.01;
   double max_speed_m_s = kDefaultMaxObjectSpeed;  // Speed bound (m/s) of the guard.
   double max_angular_speed_rad_s = 1000.0;        // Angular speed bound (rad/s) of the guard.
   int max_consecutive_resets = 10;   // Frames in a row an object may be reset before it is removed.
