@@ -127,9 +127,9 @@ TEST(SleepGround, AFluctuatingWindBelowTheSlidingThresholdLeavesItAsleep) {
 
 TEST(SleepGround, AGustAboveTheSlidingThresholdWakesItAndItSlidesAsTheAwakeOne) {
   // Asleep at 0.7 u_slide; a gust to 1.2 u_slide for 0.5 s wakes it the
-  // frame it starts, and it slides as far as the awake cube does (their
-  // starts differ by the sleeper's frozen rest and the awake one's
-  // sub-millimetre contact jitter: 1 cm, against a slide of metres).
+  // frame it starts, and it slides as far as the awake cube does (0.465 m;
+  // their starts differ by the sleeper's frozen rest and the awake one's
+  // sub-millimetre contact jitter: 2 mm allowed, they agree to 0.1 mm).
   const double u_slide = Ramp(false, Cube(), 2.0, 0.5);
   ASSERT_GT(u_slide, 5.0);
   core::UniformFlow wind({0.7 * u_slide, 0, 0});
@@ -155,7 +155,7 @@ TEST(SleepGround, AGustAboveTheSlidingThresholdWakesItAndItSlidesAsTheAwakeOne) 
   p.awake->Pose(p.ha, &a1);
   const double slid_awake = a1.position.x() - a0.position.x();
   EXPECT_GT(slid_awake, 0.2);
-  EXPECT_NEAR(s1.position.x() - s0.position.x(), slid_awake, 0.01);
+  EXPECT_NEAR(s1.position.x() - s0.position.x(), slid_awake, 0.002);
 }
 
 TEST(SleepGround, ATallBoxWakesAtTheMomentCriterionAndTipsAsTheAwakeOne) {

@@ -39,6 +39,18 @@ TEST(WorldParams, RejectsBadParametersNamingTheField) {
     err = error_of(p);
     EXPECT_NE(err.find("added_mass_coefficient"), std::string::npos) << err;
   }
+  for (double f : {-0.1, 1.5}) {
+    p = WorldParams{};
+    p.sleep_safety_factor = f;
+    err = error_of(p);
+    EXPECT_NE(err.find("sleep_safety_factor"), std::string::npos) << err;
+  }
+  for (double m : {-0.01, 0.2}) {
+    p = WorldParams{};
+    p.sleep_support_margin_m = m;
+    err = error_of(p);
+    EXPECT_NE(err.find("sleep_support_margin_m"), std::string::npos) << err;
+  }
   p = WorldParams{};
   p.ground.finite_deck = true;
   p.ground.deck_height_m = 1.0;

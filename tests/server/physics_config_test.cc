@@ -51,6 +51,9 @@ TEST(PhysicsConfig, ShippedFileEqualsTheWorldParamsDefaults) {
   p.rest_speed_m_s = 5.0;
   p.rest_angular_speed_rad_s = 5.0;
   p.rest_time_s = 5.0;
+  p.sleep_load_fraction = 0.5;
+  p.sleep_safety_factor = 0.5;
+  p.sleep_support_margin_m = 0.05;
   p.max_speed_m_s = 5.0;
   p.max_angular_speed_rad_s = 5.0;
   p.max_consecutive_resets = 2;
@@ -86,6 +89,9 @@ TEST(PhysicsConfig, ShippedFileEqualsTheWorldParamsDefaults) {
   EXPECT_EQ(p.rest_speed_m_s, d.rest_speed_m_s);
   EXPECT_EQ(p.rest_angular_speed_rad_s, d.rest_angular_speed_rad_s);
   EXPECT_EQ(p.rest_time_s, d.rest_time_s);
+  EXPECT_EQ(p.sleep_load_fraction, d.sleep_load_fraction);
+  EXPECT_EQ(p.sleep_safety_factor, d.sleep_safety_factor);
+  EXPECT_EQ(p.sleep_support_margin_m, d.sleep_support_margin_m);
   EXPECT_EQ(p.max_speed_m_s, d.max_speed_m_s);
   EXPECT_EQ(p.max_angular_speed_rad_s, d.max_angular_speed_rad_s);
   EXPECT_EQ(p.max_consecutive_resets, d.max_consecutive_resets);
@@ -133,6 +139,8 @@ TEST(PhysicsConfig, BadValuesAreRejectedNamingTheKey) {
   ExpectRejected("air_density_kg_m3: .nan", {"air_density_kg_m3", "finite"});
   ExpectRejected("quick_step: yes", {"quick_step", "true or false"});
   ExpectRejected("iterative_island_rows: -1", {"iterative_island_rows", ">= 0"});
+  ExpectRejected("sleep_safety_factor: 1.2", {"sleep_safety_factor", "[0, 1]"});
+  ExpectRejected("sleep_support_margin_m: 0.5", {"sleep_support_margin_m", "[0, 0.1]"});
   ExpectRejected("sub_steps: 12", {"sub_steps", "unknown field"});
   ExpectRejected("ground: {finite_deck: true, deck_size_m: [0, 20]}", {"deck_size_m"});
   ExpectRejected("ground: {deck_size_m: [30]}", {"ground.deck_size_m", "2 numbers"});
