@@ -101,9 +101,10 @@ struct Object {
   Vector3d fluid_force{0, 0, 0};      // rho V Du/Dt (N, site frame), held between samples.
   double rest_timer = 0.0;
   bool at_rest = false;
-  // Asleep (sleep.cc): at rest, its ODE bodies disabled, until the load
-  // changes by more than WorldParams::sleep_load_fraction of its weight from
-  // sleep_load (per body) or an awake body touches it.
+  // Asleep (sleep.cc): at rest, its ODE bodies disabled, until an awake
+  // body touches it, or its load no longer holds it on its support
+  // (on_ground, below), or (the others) the load changes by more than
+  // WorldParams::sleep_load_fraction of its weight from sleep_load (per body).
   bool asleep = false;
   std::vector<Wrench> sleep_load;
   // Body positions at the end of the last frame the object was not still:
