@@ -18,8 +18,8 @@ foreach(idl ${RW_IDL_FILES})
       ${RW_IDL_OUT_DIR}/${base}.cxx
       ${RW_IDL_OUT_DIR}/${base}PubSubTypes.h
       ${RW_IDL_OUT_DIR}/${base}PubSubTypes.cxx)
-  # No -typeobject: the TypeObject code is large and nothing of ours needs it;
-  # the wire format (XCDR1, @final) does not depend on it.
+  # The types and their PubSubTypes, without -typeobject: the wire format
+  # (XCDR1, @final) does not depend on it.
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${RW_FASTDDSGEN} -replace -cs -I ${CMAKE_CURRENT_SOURCE_DIR}
@@ -28,7 +28,28 @@ foreach(idl ${RW_IDL_FILES})
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "fastddsgen: generating C++ from ${base}.idl"
     VERBATIM)
-  list(APPEND RW_IDL_SOURCES ${outputs})
+  # The TypeObjects (<base>TypeObject.h: register<base>Types()), which Fast
+  # DDS's default SQL content filter needs: on a station to parse a
+  # ContentFilteredTopic's expression, on the daemon to evaluate it writer
+  # side (rw/server/icd_topics.h RegisterIcdTypes registers them once). Only
+  # these two files of a second -typeobject run are kept: with -typeobject,
+  # fastddsgen 2.3 also makes every type's constructor call
+  # register<base>Types() (84 TypeObjectFactory insertions for this IDL,
+  # under its mutex, for every sample and every nested Vec3 constructed).
+  set(typeobject_outputs ${RW_IDL_OUT_DIR}/${base}TypeObject.h ${RW_IDL_OUT_DIR}/${base}TypeObject.cxx)
+  set(typeobject_tmp ${RW_IDL_GEN_DIR}/typeobject_run)
+  add_custom_command(
+    OUTPUT ${typeobject_outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${typeobject_tmp}
+    COMMAND ${RW_FASTDDSGEN} -replace -cs -typeobject -I ${CMAKE_CURRENT_SOURCE_DIR}
+            -d ${typeobject_tmp} ${idl}
+    COMMAND ${CMAKE_COMMAND} -E copy ${typeobject_tmp}/${base}TypeObject.h
+            ${typeobject_tmp}/${base}TypeObject.cxx ${RW_IDL_OUT_DIR}
+    DEPENDS ${idl}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "fastddsgen: generating the TypeObjects of ${base}.idl"
+    VERBATIM)
+  list(APPEND RW_IDL_SOURCES ${outputs} ${typeobject_outputs})
 endforeach()
 
 add_library(rw_idl STATIC ${RW_IDL_SOURCES})

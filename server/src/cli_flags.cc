@@ -95,6 +95,11 @@ Status Store(const FlagSpec& f, const std::string& value) {
     **vec = v;
     return Status::Ok();
   }
+  if (const ListTarget* l = std::get_if<ListTarget>(&f.target)) {
+    if (value.empty()) return bad("needs a non-empty value");
+    l->values->push_back(value);
+    return Status::Ok();
+  }
   if (const ChoiceTarget* c = std::get_if<ChoiceTarget>(&f.target)) {
     for (size_t k = 0; k < c->words.size(); ++k) {
       if (value == c->words[k]) {
@@ -188,8 +193,9 @@ core::Status ParseFlags(const std::vector<FlagSpec>& flags, const std::vector<st
       if (given != nullptr) *given = seen;
       return Status::Ok();
     }
-    if (FlagGiven(seen, flag->name)) return Status::Error(flag->name + " is given twice");
-    seen.push_back(flag->name);
+    const bool list = std::holds_alternative<ListTarget>(flag->target);
+    if (!list && FlagGiven(seen, flag->name)) return Status::Error(flag->name + " is given twice");
+    if (!FlagGiven(seen, flag->name)) seen.push_back(flag->name);
     if (const SwitchTarget* sw = std::get_if<SwitchTarget>(&flag->target)) {
       if (inline_value) return Status::Error(flag->name + " takes no value");
       *sw->value = true;

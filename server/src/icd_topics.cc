@@ -9,6 +9,7 @@
 #include <string>
 
 #include "rotorwash/rotorwashPubSubTypes.h"
+#include "rotorwash/rotorwashTypeObject.h"
 
 namespace rw::server {
 namespace {
@@ -37,9 +38,16 @@ class CheckedPubSubType : public PubSub {
   }
 };
 
+// Discovery announces no TypeObject or TypeInformation of the ICD types (as
+// before they existed): Fast DDS 2.9's type hashes are not other vendors'
+// (a Cyclone DDS station matches on the type name, ICD.md), and the
+// content filter needs them only in this process's TypeObjectFactory.
 template <typename PubSub>
 eprosima::fastdds::dds::TypeSupport Checked() {
-  return eprosima::fastdds::dds::TypeSupport(new CheckedPubSubType<PubSub>());
+  auto* type = new CheckedPubSubType<PubSub>();
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
+  return eprosima::fastdds::dds::TypeSupport(type);
 }
 
 namespace dds = eprosima::fastdds::dds;
@@ -104,6 +112,20 @@ constexpr int32_t kMaxInstances = 100000;
 // for about one frame at a time; 8 leaves room for a longer stall while the
 // history stays small (8 poses of each object, 8 states of each cable).
 constexpr int kDaemonFrameBacklog = 8;
+
+// Filtered readers (ContentFilteredTopic, a station's --filter) for which one
+// reliable daemon writer evaluates the filter before sending (Fast DDS's
+// default is 32; beyond the limit a reader filters what it receives). Issue
+// 13's soak has 32 stations, each possibly filtering every output topic.
+// The best-effort writers (object_pose, cable_state, wake_geometry) leave
+// filtering to the readers (limit 0): Fast DDS 2.9.1's StatelessWriter, when
+// its asynchronous sender batches samples whose filters pass different
+// readers, re-selects the destinations within one message group and sends
+// the whole batch to the readers of its last sample
+// (StatelessWriter::deliver_sample_nts; LocatorSelectorSender never reports
+// changed destinations), so a filtered station got almost none of its poses
+// (tests/integration/station_filter_test.py with the limit at 64).
+constexpr uint32_t kDaemonReaderFilters = 64;
 
 // Resource limits consistent with a KEEP_LAST history of depth per instance.
 dds::ResourceLimitsQosPolicy ResourceLimits(const IcdTopicInfo& info, int depth) {
@@ -176,6 +198,8 @@ dds::DataWriterQos IcdWriterQos(IcdTopic topic, IcdRole role) {
   if (role == IcdRole::kDaemon) {
     qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
     qos.reliability().max_blocking_time = Seconds(kDaemonMaxBlockingS);
+    qos.writer_resource_limits().reader_filters_allocation.maximum =
+        info.reliability == kRel ? kDaemonReaderFilters : 0;
   }
   return qos;
 }
@@ -231,7 +255,15 @@ core::Status RegisterType(dds::DomainParticipant* participant, IcdTopic topic) {
 
 }  // namespace
 
+uint32_t IcdDaemonReaderFilters() { return kDaemonReaderFilters; }
+
 core::Status RegisterIcdTypes(dds::DomainParticipant* participant) {
+  // The TypeObjects of every IDL type, into the process's TypeObjectFactory.
+  static const bool type_objects = [] {
+    registerrotorwashTypes();  // fastddsgen declares it at global scope.
+    return true;
+  }();
+  (void)type_objects;
   for (const IcdTopicInfo& info : kTable) {
     core::Status s = RegisterType(participant, info.topic);
     if (!s.ok()) return s;

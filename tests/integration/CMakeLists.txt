@@ -161,6 +161,13 @@ foreach(rw_netns_case loss:230 cut:231 restart:232)
     set_tests_properties(integration_netns_${rw_netns_name} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()
+# rotorwash-station --filter (issue 13's one-host soaks, issue 10's
+# integrators): a station filtered to its own objects gets all of their poses
+# and none of the others', evaluated by the daemon's writer (lo's byte count
+# in a network namespace of the test's own, UDP-only profile); bad filters
+# exit 2.
+rw_station_test(station_filter 192 120 NEEDS_DAEMON)
+
 # Soak (issue 13): 32 stations (processes) against a realtime daemon for
 # RW_SOAK_S seconds (default 10; soak_test.py; the long run by command:
 # README.md "Testing"). SERIAL: it judges frame overruns and memory.

@@ -21,7 +21,15 @@ station was ready and none had ended:
   reach every station);
 - every station exits 0.
 
-It prints a summary table (stations, objects, frames, rates, RSS).
+RW_SOAK_FILTER=1: every station reads object_pose, cable_state,
+personnel_hazard and flow_result through a content filter (rotorwash-station
+--filter) that passes its own objects and cable, the start signal "go", its
+own person and its own query only; the checks then cover what each station
+subscribed to (ServerStatus still counts every object).
+
+It prints a summary table (stations, objects, frames, rates, RSS, and the
+CPU seconds per second of the stations and of the daemon over the window,
+from /proc/PID/stat).
 """
 import json
 import os
@@ -39,6 +47,7 @@ BOXES_PER_STATION = int(os.environ.get("RW_SOAK_BOXES", "2"))
 # rotorwash-bench-dds. Issue 13's soak: RW_SOAK_BOXES=16 RW_SOAK_CABLES=10.
 N_CABLES = max(1, min(int(os.environ.get("RW_SOAK_CABLES", "1")), int(os.environ.get("RW_SOAK_STATIONS", "32"))))
 WINDOW_S = float(os.environ.get("RW_SOAK_S", "10"))
+FILTERED = os.environ.get("RW_SOAK_FILTER", "0") == "1"
 # A long run would write gigabytes of per-frame JSON (every station gets
 # every pose, hazard and flow result): beyond 2 min the stations only count
 # those topics (summary.json) and the check is on counts.
@@ -126,7 +135,19 @@ config = h.daemon_config(clock="realtime", grid_hz=1, wake_hz=0, status_hz=1,
                          extra="limits:\n  max_personnel: %d\n" % max(64, N_STATIONS))
 daemon = h.start_daemon(config)
 rss = []  # (wall s, VmRSS kB)
+cpu = []  # (wall s, daemon CPU s, [CPU s of each station process])
 stop_sampling = threading.Event()
+CLK_TCK = os.sysconf("SC_CLK_TCK")
+
+
+def cpu_seconds(pid):
+    """utime + stime of process pid (s), None once it has gone."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / CLK_TCK
+    except (OSError, IndexError, ValueError):
+        return None
 
 
 def sample_rss():
@@ -138,9 +159,11 @@ def sample_rss():
                         rss.append((time.time(), int(line.split()[1])))
         except OSError:
             pass
+        cpu.append((time.time(), cpu_seconds(daemon.pid), [cpu_seconds(p.pid) for p in procs]))
         stop_sampling.wait(1.0)
 
 
+procs = []  # The station processes (sample_rss reads their CPU time).
 sampler = threading.Thread(target=sample_rss, daemon=True)
 sampler.start()
 
@@ -148,8 +171,22 @@ skip = "wake_geometry,hazard_grid"
 if COUNT_ONLY:
     skip += ",object_pose,personnel_hazard,flow_result,cable_state"
 names = ["s%02d" % i for i in range(N_STATIONS)]
-procs = [h.start_station(n, station_script(i), extra=["--skip", skip, "--view", "none"])
-         for i, n in enumerate(names)]
+
+
+def station_filters(n):
+    """--filter flags of station n (RW_SOAK_FILTER=1): its own objects and
+    cable (ids "n_..."), the start signal, its own person and query."""
+    if not FILTERED:
+        return []
+    return ["--filter", "object_pose=object_id LIKE '%s_%%' OR object_id = 'go'" % n,
+            "--filter", "cable_state=object_id LIKE '%s_%%'" % n,
+            "--filter", "personnel_hazard=person_id = '%s_person'" % n,
+            "--filter", "flow_result=query_id = '%s_query'" % n]
+
+
+procs.extend(h.start_station(n, station_script(i),
+                             extra=["--skip", skip, "--view", "none"] + station_filters(n))
+             for i, n in enumerate(names))
 
 
 def logged(n, what):
@@ -250,20 +287,30 @@ for i, n in enumerate(names):
     events = h.read(n, "event")
     h.check(any(e["key"] == "%s_bad" % n and e["severity"] == "WARNING" for e in events),
             "%s got the WARNING event naming its bad object" % n)
+    # What station i subscribed to: every object, cable, person and query,
+    # or (filtered) its own boxes, its cable if it has one and "go", its own
+    # person and query.
+    has_cable = 1 if i < N_CABLES else 0
+    seen_objects = BOXES_PER_STATION + has_cable + 1 if FILTERED else n_objects
+    seen_cables = has_cable if FILTERED else N_CABLES
+    seen_people = 1 if FILTERED else N_STATIONS
     if COUNT_ONLY:
         # Lower bounds: the station ran longer than the window, so what it
         # missed in the window shows as a count below them.
-        for topic, per_frame, need in (("object_pose", n_objects, KEEP_LAST_1_MIN),
-                                       ("flow_result", N_STATIONS, 1.0),
-                                       ("personnel_hazard", N_STATIONS, KEEP_LAST_1_MIN)):
+        for topic, per_frame, need in (("object_pose", seen_objects, KEEP_LAST_1_MIN),
+                                       ("flow_result", seen_people, 1.0),
+                                       ("personnel_hazard", seen_people, KEEP_LAST_1_MIN)):
             got = counts.get(topic, 0)
             h.check(got >= need * per_frame * (frames + 1), "%s: %d %s >= %.2f x %d x %d frames"
                     % (n, got, topic, need, per_frame, frames + 1))
         continue
-    per_frame = [("object_pose", frames_of(n, "object_pose", "object_id"), n_objects),
-                 ("cable_state", frames_of(n, "cable_state", "object_id"), N_CABLES),
+    per_frame = [("object_pose", frames_of(n, "object_pose", "object_id"), seen_objects),
+                 ("cable_state", frames_of(n, "cable_state", "object_id"), seen_cables),
                  ("personnel_hazard", frames_of(n, "personnel_hazard", "person_id", "%s_person" % n), 1)]
     for topic, got, n_keys in per_frame:
+        if n_keys == 0:
+            h.check(not got, "%s: no %s (it subscribed to none): got %d instances" % (n, topic, len(got)))
+            continue
         pairs = n_keys * len(want)
         have = sum(len(f & want) for f in got.values())
         for k, f in got.items():
@@ -307,5 +354,13 @@ if rss:
              max(kb for _, kb in rss) / 1024, "%+.2f %%" % (100 * growth) if growth is not None else "?"))
 if fractions:
     print("  %-28s %.2f %% (worst station and topic)" % ("keep-last-1 frames received", 100 * min(fractions)))
-print("  %-28s %s" % ("mode", "counts only" if COUNT_ONLY else "every frame checked"))
+in_window = [c for c in cpu if w0 <= c[0] <= w1 and c[1] is not None and None not in c[2]]
+if len(in_window) >= 2:
+    (ta, da, sa), (tb, db, sb) = in_window[0], in_window[-1]
+    per_station = [(b - a) / (tb - ta) for a, b in zip(sa, sb)]
+    print("  %-28s mean %.3f, max %.3f CPU s/s per station (sum %.2f); daemon %.2f CPU s/s"
+          % ("CPU in window", sum(per_station) / len(per_station), max(per_station),
+             sum(per_station), (db - da) / (tb - ta)))
+print("  %-28s %s" % ("mode", ("counts only" if COUNT_ONLY else "every frame checked") +
+                      (", filtered to each station's own" if FILTERED else "")))
 h.finish()

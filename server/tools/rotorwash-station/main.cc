@@ -8,7 +8,7 @@
 //                     [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]
 //                     [--max-sim-time S] [--realtime] [--plots DIR]
 //                     [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]
-//                     [--security FILE]
+//                     [--security FILE] [--filter TOPIC=EXPRESSION]...
 //   rotorwash-station check SCRIPT.yaml
 //   rotorwash-station watch ...   (watch.h)
 //   rotorwash-station replay ...  (replay.h)
@@ -33,6 +33,11 @@
 //                   goes to stderr); --web-bind the address (default 127.0.0.1)
 //   --security      DDS Security: a YAML file whose section security: names the
 //                   six files (rw/server/dds_security.h); default: no security
+//   --filter        read TOPIC only where EXPRESSION (Fast DDS's SQL filter,
+//                   DDS 1.4 Annex B) holds, e.g.
+//                   "object_pose=object_id LIKE 's03_%' OR object_id = 'go'";
+//                   repeatable, one per topic; the daemon filters before
+//                   sending (station_dds.h); a bad expression exits 2
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command
@@ -45,6 +50,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -76,7 +82,7 @@ const char* kUsage =
     "                         [--dds-profile FILE] [--record-inputs] [--skip TOPIC[,TOPIC...]]\n"
     "                         [--max-sim-time S] [--realtime] [--plots DIR]\n"
     "                         [--view auto|screen|plain|none] [--web PORT] [--web-bind ADDR]\n"
-    "                         [--security FILE]\n"
+    "                         [--security FILE] [--filter TOPIC=EXPRESSION]...\n"
     "       rotorwash-station check SCRIPT.yaml\n"
     "       rotorwash-station watch [--record FILE|DIR] [--domain N] [--duration S] ...\n"
     "       rotorwash-station replay FILE.sqlite [--domain N] [--rate X] [--inputs] ...\n"
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
     return rw::station::BadCommandLine("", "unknown command \"" + command + "\"", kUsage);
   }
   std::string record_dir, plots_dir, security, skip_list, profile = rw::server::DefaultDdsProfilePath();
+  std::vector<std::string> filter_args;
   int domain = 0;
   bool record_inputs = false, realtime = false, help = false;
   double max_sim_time = kInf;
@@ -139,6 +146,10 @@ int main(int argc, char** argv) {
       {"--web-bind", "ADDR", "address of the web view (needs --web)", &views_options.web_bind},
       {"--security", "FILE", "DDS Security file (rw/server/dds_security.h)", &security, "", -kInf,
        kInf, false, false, "none"},
+      {"--filter", "TOPIC=EXPRESSION",
+       "read TOPIC only where the SQL filter EXPRESSION holds (repeatable, one per topic),\n"
+       "e.g. \"object_pose=object_id LIKE 's03_%' OR object_id = 'go'\"",
+       rw::server::ListTarget{&filter_args}, "", -kInf, kInf, false, false, "none"},
       {"--help", "", "print this help", &help},
   };
   const std::string usage = rw::station::VerbUsage(kUsage, flags);
@@ -186,6 +197,22 @@ int main(int argc, char** argv) {
       return bad("--skip: \"" + s + "\" is not a recorded topic");
     }
   }
+  std::map<std::string, std::string> filters;
+  for (const std::string& f : filter_args) {
+    const size_t eq = f.find('=');
+    if (eq == std::string::npos) return bad("--filter needs TOPIC=EXPRESSION, got \"" + f + "\"");
+    const std::vector<std::string> name = rw::station::SplitTopicList(f.substr(0, eq));
+    const std::string expression = f.substr(eq + 1);
+    if (name.size() != 1 || std::find(topics.begin(), topics.end(), name[0]) == topics.end()) {
+      return bad("--filter: \"" + f.substr(0, eq) + "\" is not a topic this station reads");
+    }
+    if (expression.find_first_not_of(" \t") == std::string::npos) {
+      return bad("--filter " + name[0] + ": the expression is empty");
+    }
+    if (!filters.emplace(name[0], expression).second) {
+      return bad("--filter " + name[0] + " is given twice (combine the expressions with OR)");
+    }
+  }
   auto recorder = rw::station::Recorder::Create(record_dir, topics, skip);
   if (!recorder.ok()) {
     std::fprintf(stderr, "rotorwash-station: %s\n", recorder.message().c_str());
@@ -221,12 +248,15 @@ int main(int argc, char** argv) {
     options.live = &live;
     options.security_file = security;
     options.used_topics = script.value().used_topics;
-    auto dds = rw::station::StationDds::Create(options, recorder.value().get());
+    options.filters = filters;
+    bool bad_filter = false;
+    auto dds = rw::station::StationDds::Create(options, recorder.value().get(), &bad_filter);
     if (!dds.ok()) {
       views.value().reset();
       std::fprintf(stderr, "rotorwash-station: %s\n", dds.message().c_str());
-      recorder.value()->WriteSummary(kExitRuntime, dds.message());
-      return kExitRuntime;
+      const int code = bad_filter ? kExitBadInput : kExitRuntime;
+      recorder.value()->WriteSummary(code, dds.message());
+      return code;
     }
     rw::station::Player player(script.value(), dds.value().get(), recorder.value().get(), &g_stop);
     if (max_sim_time < kInf) player.set_max_sim_time(max_sim_time);

@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -124,13 +125,37 @@ struct StationDds::Impl {
   std::vector<std::unique_ptr<dds::DataReaderListener>> reader_listeners;
   std::vector<std::unique_ptr<WriterListener>> writer_listeners;
   LiveModel* live = nullptr;  // Options::live.
+  const std::map<std::string, std::string>* filters = nullptr;  // Options::filters.
+  bool bad_filter = false;  // A filter expression was refused.
+
+  // The topic description a reader of topic reads: the topic, or a
+  // ContentFilteredTopic of it when a filter is given for it.
+  Result<dds::TopicDescription*> ReaderTopic(IcdTopic topic) {
+    auto t = server::CreateIcdTopic(participant, topic);
+    if (!t.ok()) return t.status();
+    const server::IcdTopicInfo& info = server::TopicInfo(topic);
+    const std::string short_name = std::string(info.name).substr(std::string("rotorwash/").size());
+    if (filters == nullptr) return static_cast<dds::TopicDescription*>(t.value());
+    const auto f = filters->find(short_name);
+    if (f == filters->end()) return static_cast<dds::TopicDescription*>(t.value());
+    dds::ContentFilteredTopic* cft = participant->create_contentfilteredtopic(
+        std::string(info.name) + "/filtered", t.value(), f->second, {});
+    if (cft == nullptr) {
+      bad_filter = true;
+      return Status::Error("--filter " + short_name + ": Fast DDS's SQL filter refused \"" +
+                           f->second + "\" (DDS 1.4 Annex B: FIELD = 'text', FIELD LIKE 'pre%', "
+                           "FIELD > 2, AND, OR, NOT, BETWEEN, parentheses; fields of " +
+                           info.type_name + " as in the ICD)");
+    }
+    return static_cast<dds::TopicDescription*>(cft);
+  }
 
   template <typename T>
   Status AddReader(IcdTopic topic, server::IcdRole role,
                    std::function<void(const T&, const std::string&)> cb,
                    std::function<std::string(const T&)> get_key,
                    std::function<void(T*, const std::string&)> set_key) {
-    auto t = server::CreateIcdTopic(participant, topic);
+    auto t = ReaderTopic(topic);
     if (!t.ok()) return t.status();
     const std::string name = server::TopicInfo(topic).name;
     auto listener = std::make_unique<RecordingListener<T>>(name, std::move(cb), std::move(get_key),
@@ -156,11 +181,13 @@ struct StationDds::Impl {
       [](const rotorwash::TYPE& s) { return s.KEY().to_string(); },                           \
       [](rotorwash::TYPE* s, const std::string& k) { s->KEY(k); })
 
-Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, Recorder* recorder) {
+Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, Recorder* recorder,
+                                                       bool* bad_filter) {
   std::unique_ptr<StationDds> self(new StationDds);
   self->impl_ = std::make_unique<Impl>();
   Impl* impl = self->impl_.get();
   impl->live = options.live;
+  impl->filters = &options.filters;
   std::string error;
   server::DdsSecurityFiles security;
   if (!options.security_file.empty()) {
@@ -242,7 +269,9 @@ Result<std::unique_ptr<StationDds>> StationDds::Create(const Options& options, R
     add(RW_STATION_READER(PersonnelState, kPersonnelState, kDaemon, OnPersonnelState, person_id));
     add(RW_STATION_READER(FlowQuery, kFlowQuery, kDaemon, OnFlowQuery, query_id));
   }
+  if (bad_filter != nullptr) *bad_filter = impl->bad_filter;
   if (!first_error.ok()) return first_error;
+  impl->filters = nullptr;  // Options may not outlive Create.
   return self;
 }
 

@@ -5,7 +5,11 @@
 // given, to the LiveModel of the views, which also sees the aircraft and
 // persons this station writes.
 // With a security file the participant uses DDS Security, and only the
-// writers its permissions allow exist.
+// writers its permissions allow exist. A topic given a filter is read
+// through a ContentFilteredTopic with Fast DDS's default SQL filter
+// (DDS 1.4 Annex B: `object_id LIKE 's03_%' OR object_id = 'go'`); the
+// daemon's writers evaluate it before sending (rw/server/icd_topics.h), so
+// samples it refuses never reach this station.
 //
 // Thread safety: Write*, Dispose and Matched are called from the player
 // thread (and feed the LiveModel from it); the readers' listeners run on Fast
@@ -42,12 +46,18 @@ class StationDds {
     // access control refuses is an error for these topics and is left out
     // (with a note) for the others, so a read-only identity can still record.
     std::vector<InputTopic> used_topics;
+    // Content filters: topic short name ("object_pose") -> SQL filter
+    // expression over the fields of its type (--filter).
+    std::map<std::string, std::string> filters;
   };
 
   // Creates the participant and every entity. recorder must outlive the
-  // returned object. Fails naming the profile, domain or topic.
+  // returned object. Fails naming the profile, domain or topic; a filter
+  // expression Fast DDS refuses fails naming the topic and the expression,
+  // and sets *bad_filter (if given) to true.
   static core::Result<std::unique_ptr<StationDds>> Create(const Options& options,
-                                                          Recorder* recorder);
+                                                          Recorder* recorder,
+                                                          bool* bad_filter = nullptr);
   // Deletes every entity (the writers unregister and dispose their instances).
   ~StationDds();
   StationDds(const StationDds&) = delete;

@@ -4,7 +4,8 @@
 //
 // A flag writes into a field of the tool's options struct; the field's value
 // before parsing is the default (printed by FlagsUsage). Accepted forms:
-// `--flag value` and `--flag=value`; a flag given twice, an empty value, a
+// `--flag value` and `--flag=value`; a flag given twice (unless it is a
+// list, ListTarget), an empty value, a
 // non-finite number, a value out of bounds, an unknown flag, a stray
 // argument and a missing required flag are errors whose message names the
 // flag ("--duration must be > 0 s (got -1)").
@@ -35,6 +36,12 @@ struct SwitchTarget {
   bool* value = nullptr;
 };
 
+// A flag that may be given more than once: each value (non-empty) is
+// appended to *values, in command-line order (--filter).
+struct ListTarget {
+  std::vector<std::string>* values = nullptr;
+};
+
 // One flag of a tool.
 struct FlagSpec {
   std::string name;        // "--hub".
@@ -42,8 +49,9 @@ struct FlagSpec {
   std::string help;        // What it does (one or more lines, no trailing newline).
   // Where the value goes: a string, a double, an int (integer values), a
   // bool (a switch that ends parsing: --help), a 3-vector ("X,Y,Z"), a
-  // choice, a switch (SwitchTarget).
-  std::variant<std::string*, double*, int*, bool*, Eigen::Vector3d*, ChoiceTarget, SwitchTarget>
+  // choice, a switch (SwitchTarget), a repeatable string (ListTarget).
+  std::variant<std::string*, double*, int*, bool*, Eigen::Vector3d*, ChoiceTarget, SwitchTarget,
+               ListTarget>
       target;
   std::string unit{};      // Unit in messages and usage ("s", "N", "m").
   double min = -std::numeric_limits<double>::infinity();  // Bounds of a number or int.

@@ -111,6 +111,12 @@ bool RoleWrites(IcdRole role, IcdTopic topic);
 // instead of being replaced by the next frame's; only beyond that many
 // frames the oldest frame goes. Readers (stations) still keep what the
 // table says: what a station holds is the ICD's, it only misses fewer frames.
+// The daemon's reliable writers also evaluate the content filters of up to
+// IcdDaemonReaderFilters() filtered readers each before sending (a sample a
+// reader's filter refuses is never sent to it); Fast DDS does so for readers
+// that are not in this process and not on multicast, and leaves the rest to
+// the reader. Its best-effort writers leave every filter to the reader
+// (Fast DDS 2.9.1 misdirects filtered best-effort batches; icd_topics.cc).
 eprosima::fastdds::dds::DataWriterQos IcdWriterQos(IcdTopic topic,
                                                   IcdRole role = IcdRole::kStation);
 
@@ -121,6 +127,10 @@ bool IcdEveryFrameTopic(IcdTopic topic);
 // Frames the daemon's writer of an every-frame topic holds per instance
 // while its sender is behind (8).
 int IcdDaemonFrameBacklog();
+
+// Filtered readers per reliable daemon writer whose filter the writer
+// evaluates (64; best-effort writers: 0).
+uint32_t IcdDaemonReaderFilters();
 
 // Returns the DataReaderQos role's reader of topic requests: never more than
 // the table's writers offer. The daemon's aircraft_state reader is best
@@ -135,7 +145,10 @@ eprosima::fastdds::dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role)
 eprosima::fastdds::dds::TypeSupport IcdTypeSupport(IcdTopic topic);
 
 // Registers the ICD type of every topic on participant (a type already
-// registered under its name is kept). Fails naming the type.
+// registered under its name is kept), after putting the TypeObjects of
+// every IDL type (fastddsgen -typeobject) into the process's
+// TypeObjectFactory once, which Fast DDS's SQL content filter reads. Fails
+// naming the type.
 core::Status RegisterIcdTypes(eprosima::fastdds::dds::DomainParticipant* participant);
 
 // Returns the topic of the table on participant, creating it (with its type
