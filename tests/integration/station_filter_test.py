@@ -21,7 +21,8 @@ h = Harness()
 profile = h.profile
 
 N_OTHER = 48
-SIM_S = 4.0
+SIM_S = 4.0  # 69 frames at the UH-60A's 17.19 Hz blade passage.
+S03_POSES = 50  # s03 ends after this many poses of "go".
 FILTER = "object_pose=object_id LIKE 's03_%' OR object_id = 'go'"
 
 # -- bad command lines (no daemon needed) ----------------------------------------
@@ -55,8 +56,8 @@ wait_for_daemon_s: 30
 steps:
   - objects:
 %s
-  - wait: {topic: object_pose, key: s03_box1, count: 40, timeout_s: 90}
-""" % own_lines
+  - wait: {topic: object_pose, key: go, count: %d, timeout_s: 90}
+""" % (own_lines, S03_POSES)
 DRV_SCRIPT = hover_script_head() + """steps:
   - objects:
 %s
@@ -94,7 +95,9 @@ if set(frames) >= mine:
     f0 = max(min(frames[k]) for k in mine)
     f1 = min(max(frames[k]) for k in mine)
     gaps = {k: sorted(set(range(f0, f1 + 1)) - frames[k])[:5] for k in mine}
-    h.check(f1 - f0 >= 0.6 * 17.19 * SIM_S and not any(gaps.values()),
+    # s03 had all three from about its first frames and ended after
+    # S03_POSES of "go" (10 frames allowed for its two boxes to start).
+    h.check(f1 - f0 + 1 >= S03_POSES - 10 and not any(gaps.values()),
             "each of s03's objects and go a pose every frame %d..%d (gaps %s)" % (f0, f1, gaps))
 
 h.finish()
