@@ -11,7 +11,8 @@ filter). Real processes, driven clock in lockstep, loopback profile:
   best-effort pose writer, Fast DDS 2.9.1 sent s03 almost none of its poses:
   rw/server/icd_topics.cc, kDaemonReaderFilters.)
 - a malformed expression, an unknown field, a topic the station does not
-  read, and a flag without "=" each exit 2 with a message naming the problem.
+  read, a flag without "=" and two filters of one topic each exit 2 with a
+  message naming the problem.
 """
 import math
 
@@ -27,13 +28,16 @@ FILTER = "object_pose=object_id LIKE 's03_%' OR object_id = 'go'"
 
 # -- bad command lines (no daemon needed) ----------------------------------------
 quiet = "steps:\n  - wait: {seconds: 0.1, timeout_s: 5}\n"
-for name, flag, want in (
-        ("bad_expr", "object_pose=object_id LIKE", "Fast DDS's SQL filter refused"),
-        ("bad_field", "object_pose=no_such_field = 'x'", "Fast DDS's SQL filter refused"),
-        ("bad_topic", "no_such_topic=object_id = 'x'", "is not a topic this station reads"),
-        ("bad_form", "object_id = 'x'", "is not a topic this station reads"),
-        ("no_eq", "object_pose", "--filter needs TOPIC=EXPRESSION")):
-    rc = h.station(name, quiet, extra=["--filter", flag, "--view", "none"], timeout=30, want_rc=None)
+for name, flags, want in (
+        ("bad_expr", ["object_pose=object_id LIKE"], "Fast DDS's SQL filter refused"),
+        ("bad_field", ["object_pose=no_such_field = 'x'"], "Fast DDS's SQL filter refused"),
+        ("bad_topic", ["no_such_topic=object_id = 'x'"], "is not a topic this station reads"),
+        ("bad_form", ["object_id = 'x'"], "is not a topic this station reads"),
+        ("no_eq", ["object_pose"], "--filter needs TOPIC=EXPRESSION"),
+        ("twice", ["object_pose=frame > 1", "object_pose=frame < 9"], "is given twice")):
+    extra = [a for f in flags for a in ("--filter", f)] + ["--view", "none"]
+    flag = " ".join(flags)
+    rc = h.station(name, quiet, extra=extra, timeout=30, want_rc=None)
     err = h.tail(name + ".err", 40)
     h.check(rc == 2 and want in err, "--filter \"%s\" exits 2 (got %s) saying \"%s\": %s"
             % (flag, rc, want, err.strip().splitlines()[0] if err.strip() else "(no message)"))

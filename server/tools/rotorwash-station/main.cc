@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
       return bad("--filter " + name[0] + ": the expression is empty");
     }
     if (!filters.emplace(name[0], expression).second) {
-      return bad("--filter " + name[0] + " is given twice (combine the expressions with OR)");
+      return bad("--filter " + name[0] + " is given twice (write one expression, with AND or OR)");
     }
   }
   auto recorder = rw::station::Recorder::Create(record_dir, topics, skip);
