@@ -113,19 +113,19 @@ constexpr int32_t kMaxInstances = 100000;
 // history stays small (8 poses of each object, 8 states of each cable).
 constexpr int kDaemonFrameBacklog = 8;
 
-// Filtered readers (ContentFilteredTopic, a station's --filter) for which one
-// reliable daemon writer evaluates the filter before sending (Fast DDS's
-// default is 32; beyond the limit a reader filters what it receives). Issue
-// 13's soak has 32 stations, each possibly filtering every output topic.
-// The best-effort writers (object_pose, cable_state, wake_geometry) leave
-// filtering to the readers (limit 0): Fast DDS 2.9.1's StatelessWriter, when
-// its asynchronous sender batches samples whose filters pass different
-// readers, re-selects the destinations within one message group and sends
-// the whole batch to the readers of its last sample
-// (StatelessWriter::deliver_sample_nts; LocatorSelectorSender never reports
-// changed destinations), so a filtered station got almost none of its poses
-// (tests/integration/station_filter_test.py with the limit at 64).
-constexpr uint32_t kDaemonReaderFilters = 64;
+// The daemon's writers evaluate no reader's content filter (a station's
+// --filter, a ContentFilteredTopic): every station filters what it
+// receives. Fast DDS 2.9.1 has two faults on the writer side: its
+// best-effort StatelessWriter, when the asynchronous sender batches samples
+// whose filters pass different readers, sends the whole batch to the
+// readers of its last sample (StatelessWriter::deliver_sample_nts), so a
+// filtered station got almost none of its poses
+// (tests/integration/station_filter_test.py with writer-side filtering on);
+// and DataWriterImpl::process_reader_filter_info updates the writer's filter
+// table from discovery without the writer's lock while a write may read it,
+// so a filtered station joining could race the daemon's frame. With the
+// limit at 0 (Fast DDS's default is 32) neither path exists in the daemon.
+constexpr uint32_t kDaemonReaderFilters = 0;
 
 // Resource limits consistent with a KEEP_LAST history of depth per instance.
 dds::ResourceLimitsQosPolicy ResourceLimits(const IcdTopicInfo& info, int depth) {
@@ -198,8 +198,7 @@ dds::DataWriterQos IcdWriterQos(IcdTopic topic, IcdRole role) {
   if (role == IcdRole::kDaemon) {
     qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
     qos.reliability().max_blocking_time = Seconds(kDaemonMaxBlockingS);
-    qos.writer_resource_limits().reader_filters_allocation.maximum =
-        info.reliability == kRel ? kDaemonReaderFilters : 0;
+    qos.writer_resource_limits().reader_filters_allocation.maximum = kDaemonReaderFilters;
   }
   return qos;
 }
@@ -254,8 +253,6 @@ core::Status RegisterType(dds::DomainParticipant* participant, IcdTopic topic) {
 }
 
 }  // namespace
-
-uint32_t IcdDaemonReaderFilters() { return kDaemonReaderFilters; }
 
 core::Status RegisterIcdTypes(dds::DomainParticipant* participant) {
   // The TypeObjects of every IDL type, into the process's TypeObjectFactory.

@@ -111,12 +111,9 @@ bool RoleWrites(IcdRole role, IcdTopic topic);
 // instead of being replaced by the next frame's; only beyond that many
 // frames the oldest frame goes. Readers (stations) still keep what the
 // table says: what a station holds is the ICD's, it only misses fewer frames.
-// The daemon's reliable writers also evaluate the content filters of up to
-// IcdDaemonReaderFilters() filtered readers each before sending (a sample a
-// reader's filter refuses is never sent to it); Fast DDS does so for readers
-// that are not in this process and not on multicast, and leaves the rest to
-// the reader. Its best-effort writers leave every filter to the reader
-// (Fast DDS 2.9.1 misdirects filtered best-effort batches; icd_topics.cc).
+// The daemon's writers never evaluate a reader's content filter
+// (writer_resource_limits reader_filters_allocation 0): a station's
+// --filter is applied by the station's own reader (icd_topics.cc says why).
 eprosima::fastdds::dds::DataWriterQos IcdWriterQos(IcdTopic topic,
                                                   IcdRole role = IcdRole::kStation);
 
@@ -127,10 +124,6 @@ bool IcdEveryFrameTopic(IcdTopic topic);
 // Frames the daemon's writer of an every-frame topic holds per instance
 // while its sender is behind (8).
 int IcdDaemonFrameBacklog();
-
-// Filtered readers per reliable daemon writer whose filter the writer
-// evaluates (64; best-effort writers: 0).
-uint32_t IcdDaemonReaderFilters();
 
 // Returns the DataReaderQos role's reader of topic requests: never more than
 // the table's writers offer. The daemon's aircraft_state reader is best
