@@ -207,6 +207,10 @@ bool Daemon::Impl::RunFrame(double dt, double now_s, double frame_wall_s) {
   timing_sum_.hazard_s += out_.timing.hazard_s;
   timing_sum_.total_s += compute_s;
   publish_sum_s_ += clock_->NowS() - t_publish;
+  const physics::WorldStepStats& work = physics::SiteWorld(*state_).last_step_stats();
+  rows_sum_ += static_cast<double>(work.rows);
+  contacts_sum_ += static_cast<double>(work.contacts);
+  awake_sum_ += work.awake_objects;
   ++timed_frames_;
   const ServerStateKind before = status_.state();
   // In realtime clock the status stays STARTING for frame.startup_s of site
@@ -292,11 +296,13 @@ void Daemon::Impl::Shutdown() {
     std::fprintf(stderr,
                  "rotorwashd: %lld frames, mean ms per frame: wake %.2f, flow batch %.2f, "
                  "world %.2f, hazard %.2f, publish %.2f, total %.2f (%d objects, %d wake "
-                 "elements, %d eval points at the end)\n",
+                 "elements, %d eval points at the end; world per frame: %.0f rows, %.0f "
+                 "contacts, %.1f objects awake)\n",
                  timed_frames_, timing_sum_.wake_s * k, timing_sum_.flow_s * k,
                  timing_sum_.world_s * k, timing_sum_.hazard_s * k, publish_sum_s_ * k,
                  timing_sum_.total_s * k, physics::SiteObjectCount(*state_), out_.wake_elements,
-                 out_.eval_points);
+                 out_.eval_points, rows_sum_ * k * 1e-3, contacts_sum_ * k * 1e-3,
+                 awake_sum_ * k * 1e-3);
   }
   status_.SetState(ServerStateKind::kStopping);
   if (notifier_ != nullptr) (void)notifier_->Stopping();

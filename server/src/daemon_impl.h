@@ -102,6 +102,11 @@ class Daemon::Impl {
   // Sums of the frames' timings (s), reported at the stop.
   physics::FrameTiming timing_sum_;
   double publish_sum_s_ = 0.0;
+  // Sums of the world's work counts (World::last_step_stats), reported with
+  // the timings: the work behind the world's time, whatever the machine's load.
+  double rows_sum_ = 0.0;
+  double contacts_sum_ = 0.0;
+  double awake_sum_ = 0.0;
   long long timed_frames_ = 0;
   double last_frame_wall_s_ = -1e300;
 };
