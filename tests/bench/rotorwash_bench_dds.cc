@@ -16,7 +16,15 @@
 // restarts the object, and the daemon takes every waiting sample at the start
 // of a frame, so a frame's probe pose names the newest state it took). States
 // go out at --state-rate-hz (default 1000 Hz), so the state a frame uses was
-// written at most 1 ms before the frame took it.
+// written at most 1 ms before the frame took it. The probe has its own
+// ObjectSpec writer: in one writer with the 510 objects written once, its
+// replaced samples leave a hole in that writer's history between the objects'
+// sequence numbers and the probe's that grows by one per write, and Fast DDS
+// 2.9 sends the whole hole as a GAP with each new sample; the daemon's reader
+// walks it number by number (in Debian's build, with its asserts on, a gettid
+// system call per number), which took 40 % of a core in the daemon
+// (tests/bench/README.md). A station that rewrites one object often would do
+// the same; this one writes its static objects apart from the probe.
 //
 // Not a Google Benchmark and not a ctest test: one long measurement with a
 // child process; it prints a table (and --json FILE) and asserts nothing.
@@ -348,22 +356,25 @@ int main(int argc, char** argv) {
                       : nullptr;
   };
   fdds::DataWriter* state_writer = writer(IcdTopic::kAircraftState);
-  fdds::DataWriter* spec_writer = writer(IcdTopic::kObjectSpec);
+  fdds::DataWriter* spec_writer = writer(IcdTopic::kObjectSpec);   // The 510 objects.
+  fdds::DataWriter* probe_writer = writer(IcdTopic::kObjectSpec);  // The probe alone (file comment).
   fdds::DataReader* pose_reader = reader(IcdTopic::kObjectPose);
   fdds::DataReader* status_reader = reader(IcdTopic::kServerStatus);
-  if (state_writer == nullptr || spec_writer == nullptr || pose_reader == nullptr || status_reader == nullptr) {
+  if (state_writer == nullptr || spec_writer == nullptr || probe_writer == nullptr ||
+      pose_reader == nullptr || status_reader == nullptr) {
     stop_daemon();
     return Fail("cannot create the station's DDS entities");
   }
   // Wait until the daemon's readers and writers matched ours.
   const double match_deadline = Now() + 30.0;
   for (;;) {
-    fdds::PublicationMatchedStatus a, b;
+    fdds::PublicationMatchedStatus a, b, d;
     fdds::SubscriptionMatchedStatus c;
     state_writer->get_publication_matched_status(a);
     spec_writer->get_publication_matched_status(b);
+    probe_writer->get_publication_matched_status(d);
     pose_reader->get_subscription_matched_status(c);
-    if (a.current_count > 0 && b.current_count > 0 && c.current_count > 0) break;
+    if (a.current_count > 0 && b.current_count > 0 && d.current_count > 0 && c.current_count > 0) break;
     if (Now() > match_deadline || waitpid(pid, nullptr, WNOHANG) == pid) {
       stop_daemon();
       return Fail("the daemon did not match within 30 s (see " + opt.daemon_log + ")");
@@ -390,7 +401,7 @@ int main(int argc, char** argv) {
       state_writer->write(&state);
       rotorwash::ObjectSpec probe = Probe(static_cast<int>(seq % kProbeCodes));
       write_s.push_back(Now());
-      spec_writer->write(&probe);
+      probe_writer->write(&probe);
       ++seq;
       if (seq == 20) {
         // The aircraft is known by now: the hook cable finds it.
