@@ -73,6 +73,19 @@ int Tree::GapSplit(int b, int e, int axis, double lo, double hi) {
   return static_cast<int>(std::partition(perm.begin() + b, perm.begin() + e, left) - perm.begin());
 }
 
+double Tree::ExtentRadius(int b, int e, const double* centre) const {
+  double r2 = 0.0;
+  for (int q = b; q < e; ++q) {
+    const int i = perm[q];
+    for (int end_point = 0; end_point < 2; ++end_point) {
+      const double* x = &ext[6 * i + 3 * end_point];
+      const double dx = x[0] - centre[0], dy = x[1] - centre[1], dz = x[2] - centre[2];
+      r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+    }
+  }
+  return std::sqrt(r2);
+}
+
 int Tree::BuildRange(int b, int e) {
   const int id = static_cast<int>(cells.size());
   cells.emplace_back();
@@ -119,16 +132,7 @@ int Tree::BuildRange(int b, int e) {
       if (!rc.empty()) rc_max = std::max(rc_max, rc[i]);
     }
     for (int c = 0; c < 3; ++c) cell.c[c] = 0.5 * lo[c] + 0.5 * hi[c];
-    double r2 = 0.0;
-    for (int q = b; q < e; ++q) {
-      const int i = perm[q];
-      for (int end_point = 0; end_point < 2; ++end_point) {
-        const double* x = &ext[6 * i + 3 * end_point];
-        const double dx = x[0] - cell.c[0], dy = x[1] - cell.c[1], dz = x[2] - cell.c[2];
-        r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
-      }
-    }
-    cell.r = std::sqrt(r2);
+    cell.r = ExtentRadius(b, e, cell.c);
     cell.rc_max = rc_max;
     for (int c = 0; c < 3; ++c) {
       cell.lo[c] = lo[c];
@@ -165,13 +169,12 @@ int Tree::BuildRange(int b, int e) {
     cell.hi[c] = std::max(c0.hi[c], c1.hi[c]);
     cell.c[c] = 0.5 * cell.lo[c] + 0.5 * cell.hi[c];
   }
-  // A sphere holding both children's spheres holds every item.
-  double r = 0.0;
-  for (const Cell* ch : {&c0, &c1}) {
-    const double dx = ch->c[0] - cell.c[0], dy = ch->c[1] - cell.c[1], dz = ch->c[2] - cell.c[2];
-    r = std::max(r, std::sqrt(dx * dx + dy * dy + dz * dz) + ch->r);
-  }
-  cell.r = r;
+  // The radius is that of the items' extents about the centre, as for a
+  // leaf: the sphere holding both children's spheres is up to ~1.5 times
+  // wider, and a cell pair that the opening criterion rejects on the wider
+  // sphere is split into many child pairs (BM_Particles, N = 10^5: 3.74e5
+  // translations against 1.73e5 with the exact radius; core/README.md).
+  cell.r = ExtentRadius(b, e, cell.c);
   cell.rc_max = std::max(c0.rc_max, c1.rc_max);
   cells[id] = cell;
   return id;

@@ -51,6 +51,9 @@ struct Tree {
   // (found on 32 bins); returns the first item of the upper side, or -1 if
   // there is no such gap.
   int GapSplit(int b, int e, int axis, double lo, double hi);
+  // Returns the radius of the smallest sphere about centre (m) holding both
+  // extent points of the sorted items [b, e) (m).
+  double ExtentRadius(int b, int e, const double* centre) const;
 };
 
 }  // namespace rw::core::fmm
