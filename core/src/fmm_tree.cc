@@ -170,10 +170,10 @@ int Tree::BuildRange(int b, int e) {
     cell.c[c] = 0.5 * cell.lo[c] + 0.5 * cell.hi[c];
   }
   // The radius is that of the items' extents about the centre, as for a
-  // leaf: the sphere holding both children's spheres is up to ~1.5 times
-  // wider, and a cell pair that the opening criterion rejects on the wider
-  // sphere is split into many child pairs (BM_Particles, N = 10^5: 3.74e5
-  // translations against 1.73e5 with the exact radius; core/README.md).
+  // leaf, not that of the sphere holding both children's spheres: a cell
+  // pair that the opening criterion rejects on the wider sphere is split
+  // into many child pairs (BM_Particles, N = 10^5: 3.74e5 translations with
+  // the children's spheres, 1.73e5 with this radius; core/README.md).
   cell.r = ExtentRadius(b, e, cell.c);
   cell.rc_max = std::max(c0.rc_max, c1.rc_max);
   cells[id] = cell;

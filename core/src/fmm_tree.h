@@ -18,7 +18,7 @@ namespace rw::core::fmm {
 // A cell of a Tree: its geometry and its range of sorted items.
 struct Cell {
   double c[3];      // Centre (m).
-  double r;         // Radius of a sphere about c holding all its items (m).
+  double r;         // Radius of the smallest sphere about c holding all its items (m).
   double rc_max;    // Largest core radius of its segments (m).
   double lo[3], hi[3];  // Bounding box of its items' extents (m).
   int begin, end;   // Range of sorted items.
