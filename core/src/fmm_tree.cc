@@ -9,19 +9,29 @@ namespace rw::core::fmm {
 
 void Tree::Build(int n) {
   perm.resize(n);
-  for (int i = 0; i < n; ++i) perm[i] = i;
+  recs.resize(n);
+  for (int i = 0; i < n; ++i) recs[i] = {{key[3 * i], key[3 * i + 1], key[3 * i + 2]}, i};
   cells.clear();
   leaves.clear();
   cells.reserve(4 * (n / std::max(1, leaf_size)) + 8);
-  if (n > 0) BuildRange(0, n);
+  if (n > 0) {
+    BuildRange(0, n);
+    for (int q = 0; q < n; ++q) perm[q] = recs[q].i;
+    FitRadii(0, 0, n);
+  }
 }
 
 int Tree::Append(int b, int e, int cells_kept, int leaves_kept) {
   perm.resize(e);
-  for (int i = b; i < e; ++i) perm[i] = i;
+  recs.resize(e);
+  for (int i = b; i < e; ++i) recs[i] = {{key[3 * i], key[3 * i + 1], key[3 * i + 2]}, i};
   cells.resize(cells_kept);
   leaves.resize(leaves_kept);
-  return b < e ? BuildRange(b, e) : -1;
+  if (b == e) return -1;
+  const int root = BuildRange(b, e);
+  for (int q = b; q < e; ++q) perm[q] = recs[q].i;
+  FitRadii(root, b, e);
+  return root;
 }
 
 namespace {
@@ -51,7 +61,7 @@ int Tree::GapSplit(int b, int e, int axis, double lo, double hi) {
   if (!(half_width > 0.0)) return -1;
   const double scale = kGapBins / half_width;
   unsigned occupied = 0;
-  for (int q = b; q < e; ++q) occupied |= 1u << GapBin(key[3 * perm[q] + axis], lo, scale);
+  for (int q = b; q < e; ++q) occupied |= 1u << GapBin(recs[q].k[axis], lo, scale);
   // Bins 0 and kGapBins - 1 hold lo and hi: any empty run lies between.
   int best = 0, best_start = -1;
   for (int i = 1, run = 0; i < kGapBins; ++i) {
@@ -66,17 +76,39 @@ int Tree::GapSplit(int b, int e, int axis, double lo, double hi) {
   if (best < kGapRun && !(std::popcount(occupied) <= kGapBins - kGapRun && 2 * best >= kGapBins)) {
     return -1;
   }
-  const double* k = key.data();
-  auto left = [k, axis, lo, scale, best_start](int i) {
-    return GapBin(k[3 * i + axis], lo, scale) < best_start;
+  auto left = [axis, lo, scale, best_start](const Rec& x) {
+    return GapBin(x.k[axis], lo, scale) < best_start;
   };
-  return static_cast<int>(std::partition(perm.begin() + b, perm.begin() + e, left) - perm.begin());
+  return static_cast<int>(std::partition(recs.begin() + b, recs.begin() + e, left) - recs.begin());
+}
+
+void Tree::FitRadii(int first_cell, int b, int e) {
+  // The extents in sorted order, so that each cell reads its range in
+  // sequence (one gather for the whole tree instead of one per level).
+  sorted_ext.resize(6 * static_cast<size_t>(e));
+  for (int q = b; q < e; ++q) {
+    const double* from = &ext[6 * static_cast<size_t>(perm[q])];
+    double* to = &sorted_ext[6 * static_cast<size_t>(q)];
+    for (int j = 0; j < 6; ++j) to[j] = from[j];
+  }
+  for (size_t id = first_cell; id < cells.size(); ++id) {
+    Cell& cell = cells[id];
+    if (cell.child[0] < 0) continue;  // leaves: BuildRange's exact radius
+    double r2 = 0.0;
+    const double* x = &sorted_ext[6 * static_cast<size_t>(cell.begin)];
+    const double* x_end = &sorted_ext[6 * static_cast<size_t>(cell.end)];
+    for (; x < x_end; x += 3) {
+      const double dx = x[0] - cell.c[0], dy = x[1] - cell.c[1], dz = x[2] - cell.c[2];
+      r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+    }
+    cell.r = std::min(cell.r, std::sqrt(r2));
+  }
 }
 
 double Tree::ExtentRadius(int b, int e, const double* centre) const {
   double r2 = 0.0;
   for (int q = b; q < e; ++q) {
-    const int i = perm[q];
+    const int i = recs[q].i;
     for (int end_point = 0; end_point < 2; ++end_point) {
       const double* x = &ext[6 * i + 3 * end_point];
       const double dx = x[0] - centre[0], dy = x[1] - centre[1], dz = x[2] - centre[2];
@@ -100,7 +132,7 @@ int Tree::BuildRange(int b, int e) {
     khi[c] = -std::numeric_limits<double>::infinity();
   }
   for (int q = b; q < e; ++q) {
-    const double* k = &key[3 * perm[q]];
+    const double* k = recs[q].k;
     for (int c = 0; c < 3; ++c) {
       klo[c] = std::min(klo[c], k[c]);
       khi[c] = std::max(khi[c], k[c]);
@@ -124,7 +156,7 @@ int Tree::BuildRange(int b, int e) {
     }
     double rc_max = 0.0;
     for (int q = b; q < e; ++q) {
-      const int i = perm[q];
+      const int i = recs[q].i;
       for (int c = 0; c < 3; ++c) {
         lo[c] = std::min(lo[c], std::min(ext[6 * i + c], ext[6 * i + 3 + c]));
         hi[c] = std::max(hi[c], std::max(ext[6 * i + c], ext[6 * i + 3 + c]));
@@ -153,11 +185,10 @@ int Tree::BuildRange(int b, int e) {
                         e - b - split_align);
     }
     mid = b + half;
-    const double* k = key.data();
-    std::nth_element(perm.begin() + b, perm.begin() + mid, perm.begin() + e,
-                     [k, axis](int x, int y) {
-                       const double kx = k[3 * x + axis], ky = k[3 * y + axis];
-                       return kx < ky || (kx == ky && x < y);
+    std::nth_element(recs.begin() + b, recs.begin() + mid, recs.begin() + e,
+                     [axis](const Rec& x, const Rec& y) {
+                       const double kx = x.k[axis], ky = y.k[axis];
+                       return kx < ky || (kx == ky && x.i < y.i);
                      });
   }
   cell.child[0] = BuildRange(b, mid);
@@ -169,12 +200,14 @@ int Tree::BuildRange(int b, int e) {
     cell.hi[c] = std::max(c0.hi[c], c1.hi[c]);
     cell.c[c] = 0.5 * cell.lo[c] + 0.5 * cell.hi[c];
   }
-  // The radius is that of the items' extents about the centre, as for a
-  // leaf, not that of the sphere holding both children's spheres: a cell
-  // pair that the opening criterion rejects on the wider sphere is split
-  // into many child pairs (BM_Particles, N = 10^5: 3.74e5 translations with
-  // the children's spheres, 1.73e5 with this radius; core/README.md).
-  cell.r = ExtentRadius(b, e, cell.c);
+  // A sphere holding both children's spheres holds every item; FitRadii
+  // then shrinks it to the items' own.
+  double r = 0.0;
+  for (const Cell* ch : {&c0, &c1}) {
+    const double dx = ch->c[0] - cell.c[0], dy = ch->c[1] - cell.c[1], dz = ch->c[2] - cell.c[2];
+    r = std::max(r, std::sqrt(dx * dx + dy * dy + dz * dz) + ch->r);
+  }
+  cell.r = r;
   cell.rc_max = std::max(c0.rc_max, c1.rc_max);
   cells[id] = cell;
   return id;

@@ -31,6 +31,14 @@ struct Tree {
   std::vector<Cell> cells;
   std::vector<int> leaves;
   std::vector<int> perm;    // Sorted position -> item.
+  // An item's key and index, sorted by the build in place of perm (its
+  // splits then read the keys in sequence, not through perm); perm is
+  // written from it at the end.
+  struct Rec {
+    double k[3];
+    int i;
+  };
+  std::vector<Rec> recs;
   std::vector<double> key;  // 3 per item (m).
   std::vector<double> ext;  // 6 per item: both extent points (m).
   std::vector<double> rc;   // Core radius per item (m), or empty.
@@ -54,6 +62,14 @@ struct Tree {
   // Returns the radius of the smallest sphere about centre (m) holding both
   // extent points of the sorted items [b, e) (m).
   double ExtentRadius(int b, int e, const double* centre) const;
+  // Sets the radius of every internal cell from first_cell on (the subtree
+  // of the sorted items [b, e)) to that of its items' extents about its
+  // centre, not that of the sphere holding both children's spheres: a cell
+  // pair that the opening criterion rejects on the wider sphere is split
+  // into many child pairs (BM_Particles, N = 10^5: 3.74e5 translations with
+  // the children's spheres, 1.73e5 with the items'; core/README.md).
+  void FitRadii(int first_cell, int b, int e);
+  std::vector<double> sorted_ext;  // Scratch of FitRadii: ext in sorted order.
 };
 
 }  // namespace rw::core::fmm
