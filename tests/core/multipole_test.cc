@@ -218,6 +218,39 @@ TEST(MultipoleTest, ParticlesMeetRequestedError) {
   }
 }
 
+// The opening criterion reads the cells' true extents: two unit cubes of
+// random particles (radius at most sqrt(3) / 2 about their box centres)
+// 3.8 m apart satisfy (R_t + R_s) < 0.5 d (1.73 < 1.9) as wholes, so the
+// root pair is one translation and no pair is summed exactly. A radius
+// taken as the sphere around the children's spheres (>= 1 for a cube
+// halved once) would reject the root pair (2 > 1.9) and split it.
+// The field is then that one translation, at rho = 1.73 / 3.8 = 0.46: its
+// error is the truncation's, ~rho^(p + 1) = 4e-3 at p = 6 (measured
+// 1.6e-3), not the requested 1e-4, which the accuracy model promises for
+// fields whose far part is a fraction of the whole (core/README.md).
+TEST(MultipoleTest, WellSeparatedCubesInteractThroughOneTranslation) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 2000;
+  Eigen::Matrix3Xd pos(3, n), str(3, n), tgt(3, n);
+  for (int i = 0; i < n; ++i) {
+    pos.col(i) << u(rng), u(rng), u(rng);
+    str.col(i) << 2 * u(rng) - 1, 2 * u(rng) - 1, 2 * u(rng) - 1;
+    tgt.col(i) << 3.8 + u(rng), u(rng), u(rng);
+  }
+  MultipoleOptions o;  // 1e-4: theta 0.5
+  o.auto_direct = false;
+  ParticleMultipoleEvaluator ev(o);
+  Eigen::Matrix3Xd v(3, n);
+  ev.Evaluate(pos, str, tgt, v);
+  ASSERT_EQ(0.5, ev.stats().theta);
+  EXPECT_EQ(1, ev.stats().m2l);
+  EXPECT_EQ(0, ev.stats().near_interactions);
+  Eigen::Matrix3Xd ref = Eigen::Matrix3Xd::Zero(3, n);
+  AddParticleVelocityDirect(pos, str, tgt, ref);
+  EXPECT_LE(RelativeL2(v, ref), std::pow(1.73 / 3.8, ev.stats().order + 1));
+}
+
 // The particle kernel is the singular limit of the segment kernel: a short
 // segment of circulation gamma and vector l is the particle alpha = gamma l.
 // At distance r >> |l| they agree to O((|l| / r)^2).

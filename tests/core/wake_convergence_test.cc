@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -187,9 +188,20 @@ TEST(WakeConvergenceTest, OverStretchCutAndOutwashConvergeInTheAzimuthStep) {
     // 7 degrees of freedom, 99 % two-sided) plus 3 % for the wake's own
     // discretization error of the mean outwash (18 vs 30 deg steps differ
     // by < 3 % out to 3.25 R, wake_test.cc; halving the step again should
-    // change less). Measured 18.39 / 10.17 / 5.85 vs 18.53 / 10.65 / 5.76
-    // m/s (standard errors 0.03-0.12; the 20 m pair uses 0.48 of its 0.81).
-    const double tol = 3.5 * std::hypot(a.standard_error, b.standard_error) + 0.03 * a.mean;
+    // change less). The block standard errors of 8 correlated blocks
+    // understate the scatter of this chaotic wall-jet statistic: runs that
+    // differ only in the multipole's rounding and truncation (requested
+    // 5e-5, 1e-4, 2e-4 after the cell-radius change, and 1e-4 before it)
+    // gave 9 - 18 deg differences of 0.02 .. 0.14 m/s at 10 m, 0.43 .. 1.00
+    // at 20 m and -0.09 .. 0.44 at 30 m: standard deviations over the four
+    // of 0.07, 0.26 and 0.23 m/s (kScatter), whose 3.5 times are added in
+    // quadrature. Measured (1e-4, now) 18.44 / 9.98 / 5.70 vs
+    // 18.49 / 10.98 / 5.92 m/s.
+    constexpr double kScatter[] = {0.07, 0.26, 0.23};  // m/s, at 10 / 20 / 30 m
+    ASSERT_LT(i, std::size(kScatter));
+    const double tol =
+        std::hypot(3.5 * std::hypot(a.standard_error, b.standard_error), 3.5 * kScatter[i]) +
+        0.03 * a.mean;
     EXPECT_NEAR(b.mean, a.mean, tol) << "r = " << coarse.radii_m[i] << " m";
   }
 }
