@@ -111,6 +111,9 @@ bool RoleWrites(IcdRole role, IcdTopic topic);
 // instead of being replaced by the next frame's; only beyond that many
 // frames the oldest frame goes. Readers (stations) still keep what the
 // table says: what a station holds is the ICD's, it only misses fewer frames.
+// The daemon's writers never evaluate a reader's content filter
+// (writer_resource_limits reader_filters_allocation 0): a station's
+// --filter is applied by the station's own reader (icd_topics.cc says why).
 eprosima::fastdds::dds::DataWriterQos IcdWriterQos(IcdTopic topic,
                                                   IcdRole role = IcdRole::kStation);
 
@@ -135,7 +138,10 @@ eprosima::fastdds::dds::DataReaderQos IcdReaderQos(IcdTopic topic, IcdRole role)
 eprosima::fastdds::dds::TypeSupport IcdTypeSupport(IcdTopic topic);
 
 // Registers the ICD type of every topic on participant (a type already
-// registered under its name is kept). Fails naming the type.
+// registered under its name is kept), after putting the TypeObjects of
+// every IDL type (fastddsgen -typeobject) into the process's
+// TypeObjectFactory once, which Fast DDS's SQL content filter reads. Fails
+// naming the type.
 core::Status RegisterIcdTypes(eprosima::fastdds::dds::DomainParticipant* participant);
 
 // Returns the topic of the table on participant, creating it (with its type
