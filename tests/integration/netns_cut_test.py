@@ -78,6 +78,10 @@ t_cut = time.time()
 h.write("link_cut", "")
 h.log("link of station 1 cut; daemon VmRSS %d kB" % rss_before)
 time.sleep(5.0)
+# The link is up before lab.restore returns (the ip process still has to
+# exit): the first samples arrived 1.5 ms before t_restore in one run, so
+# the cut ends, and the recovery starts, at t_up.
+t_up = time.time()
 lab.restore(1)
 t_restore = time.time()
 h.log("link of station 1 restored after %.2f s" % (t_restore - t_cut))
@@ -93,7 +97,7 @@ topics = ("object_pose", "hazard_grid", "server_status", "event")
 got1 = {t: h.read("cut", t) for t in topics}
 got2 = {t: h.read("clean", t) for t in topics}
 
-during = [s for t in topics for s in got1[t] if t_cut + 0.1 < s["wall"] < t_restore]
+during = [s for t in topics for s in got1[t] if t_cut + 0.1 < s["wall"] < t_up]
 h.check(not during, "station 1 received nothing while its link was cut (%d samples)" % len(during))
 
 frames = {}
@@ -109,8 +113,8 @@ h.check(len(frames) >= 90 and max(gaps) <= 0.5,
 names = ["box%d" % k for k in range(19)] + ["box_new"]
 back = {}
 for s in got1["object_pose"]:
-    if s["wall"] >= t_restore:
-        back.setdefault(s["object_id"], s["wall"] - t_restore)
+    if s["wall"] >= t_up:
+        back.setdefault(s["object_id"], s["wall"] - t_up)
 late = max([back.get(n, float("inf")) for n in names])
 h.check(late <= 2.0, "station 1 got poses of all %d boxes (box_new, added during the cut, among"
         " them) at most %.2f s after the restore (want <= 2 s; missing %s)"
@@ -118,12 +122,12 @@ h.check(late <= 2.0, "station 1 got poses of all %d boxes (box_new, added during
 for topic in ("hazard_grid", "server_status"):
     # Made after the restore: a frame at least that of station 2's first
     # sample received after it.
-    first2 = [s["frame"] for s in got2[topic] if s["wall"] >= t_restore]
+    first2 = [s["frame"] for s in got2[topic] if s["wall"] >= t_up]
     back = [s["wall"] for s in got1[topic]
-            if first2 and s["frame"] >= first2[0] and s["wall"] >= t_restore]
-    h.check(back and back[0] - t_restore <= 2.0,
+            if first2 and s["frame"] >= first2[0] and s["wall"] >= t_up]
+    h.check(back and back[0] - t_up <= 2.0,
             "station 1 got a %s made after the restore %.2f s after it (want <= 2 s)"
-            % (topic, (back[0] - t_restore) if back else float("inf")))
+            % (topic, (back[0] - t_up) if back else float("inf")))
 
 h.check(rss_after - rss_before <= 512,
         "the daemon's memory did not grow over the cut: VmRSS %d kB before, %d kB after (%+d kB,"
