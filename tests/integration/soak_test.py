@@ -45,7 +45,7 @@ BOXES_PER_STATION = int(os.environ.get("RW_SOAK_BOXES", "2"))
 # Cables of 20 links: the first hangs from station 0's aircraft, the others
 # (one each from stations 1..) lie on the ground on a 12 m circle, as in
 # rotorwash-bench-dds. Issue 13's soak: RW_SOAK_BOXES=16 RW_SOAK_CABLES=10.
-N_CABLES = max(1, min(int(os.environ.get("RW_SOAK_CABLES", "1")), int(os.environ.get("RW_SOAK_STATIONS", "32"))))
+N_CABLES = max(1, min(int(os.environ.get("RW_SOAK_CABLES", "1")), N_STATIONS))
 WINDOW_S = float(os.environ.get("RW_SOAK_S", "10"))
 FILTERED = os.environ.get("RW_SOAK_FILTER", "0") == "1"
 # A long run would write gigabytes of per-frame JSON (every station gets

@@ -36,8 +36,8 @@
 //   --filter        read TOPIC only where EXPRESSION (Fast DDS's SQL filter,
 //                   DDS 1.4 Annex B) holds, e.g.
 //                   "object_pose=object_id LIKE 's03_%' OR object_id = 'go'";
-//                   repeatable, one per topic; the daemon filters before
-//                   sending (station_dds.h); a bad expression exits 2
+//                   repeatable, one per topic; this station's reader
+//                   filters (station_dds.h); a bad expression exits 2
 //   check           validate the script and exit
 // Script format: README.md next to this file. Exit codes: 0 the script ran
 // to its end, 1 runtime failure (DDS, a wait or lockstep timed out, a command

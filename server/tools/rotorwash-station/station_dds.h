@@ -7,9 +7,10 @@
 // With a security file the participant uses DDS Security, and only the
 // writers its permissions allow exist. A topic given a filter is read
 // through a ContentFilteredTopic with Fast DDS's default SQL filter
-// (DDS 1.4 Annex B: `object_id LIKE 's03_%' OR object_id = 'go'`); the
-// daemon's writers evaluate it before sending (rw/server/icd_topics.h), so
-// samples it refuses never reach this station.
+// (DDS 1.4 Annex B: `object_id LIKE 's03_%' OR object_id = 'go'`),
+// evaluated by this station's reader: the daemon's writers evaluate no
+// filter (rw/server/icd_topics.h), so refused samples still arrive and are
+// dropped here.
 //
 // Thread safety: Write*, Dispose and Matched are called from the player
 // thread (and feed the LiveModel from it); the readers' listeners run on Fast
